@@ -1,0 +1,21 @@
+# The DEM engine: a library (used by the tests and later tools) and the `dem` command.
+add_library(rheodrum_dem STATIC
+  src/CaseConfig.cpp
+  src/Checkpoint.cpp
+  src/Hdf5File.cpp
+  src/LatticeFill.cpp
+  src/NeighbourList.cpp
+  src/Progress.cpp
+  src/Run.cpp
+  src/SnapshotWriter.cpp
+  src/System.cpp
+  src/ContactExperiment.cpp
+)
+target_include_directories(rheodrum_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rheodrum_dem PUBLIC OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES}
+                                   PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(rheodrum_dem PUBLIC RHEODRUM_VERSION="${PROJECT_VERSION}")
+
+add_executable(dem src/main.cpp)
+target_link_libraries(dem PRIVATE rheodrum_dem CLI11::CLI11)
+install(TARGETS dem RUNTIME DESTINATION bin)

@@ -1,0 +1,152 @@
+#include "NeighbourList.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rheodrum {
+
+bool NeighbourList::needs_rebuild(const VecArray& p) const {
+  const std::size_t n = p.size();
+  if (ref_.size() != n) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = p.x[i] - ref_.x[i], dy = p.y[i] - ref_.y[i];
+    const double dz = min_image_z(p.z[i] - ref_.z[i]);
+    if (dx * dx + dy * dy + dz * dz > limit2) moved = true;
+  }
+  return moved;
+}
+
+void NeighbourList::build(const VecArray& p) {
+  const std::size_t n = p.size();
+  const double rc = cutoff_ + skin_;
+  const double rc2 = rc * rc;
+
+  // Cell grid: the particles' bounding box in x, y; the periodic length in z.
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  if (n > 0) {
+    xmin = *std::min_element(p.x.begin(), p.x.end());
+    xmax = *std::max_element(p.x.begin(), p.x.end());
+    ymin = *std::min_element(p.y.begin(), p.y.end());
+    ymax = *std::max_element(p.y.begin(), p.y.end());
+  }
+  const auto cells_along = [rc](double extent) {
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(extent / rc) + 1);
+  };
+  const std::int64_t nx = cells_along(xmax - xmin), ny = cells_along(ymax - ymin);
+  const std::int64_t nz = static_cast<std::int64_t>(lz_ / rc);
+  if (nz < 3)
+    throw std::invalid_argument("periodic length " + std::to_string(lz_) +
+                                " m is shorter than 3 neighbour cutoffs (" + std::to_string(3 * rc) + " m)");
+  const double cz = lz_ / static_cast<double>(nz);
+  const std::size_t ncell = static_cast<std::size_t>(nx * ny * nz);
+
+  // Counting sort of particles into cells; members of a cell stay in index order.
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i] - xmin) / rc), 0, nx - 1);
+    const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y[i] - ymin) / rc), 0, ny - 1);
+    const auto iz = std::clamp<std::int64_t>(static_cast<std::int64_t>(p.z[i] / cz), 0, nz - 1);
+    cell_of_[i] = static_cast<std::uint32_t>((iz * ny + iy) * nx + ix);
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_members_.resize(n);
+  {
+    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  // Visit the 27 cells around particle i, calling f(j) for every j > i within the cutoff.
+  const auto for_neighbours = [&](std::size_t i, auto&& f) {
+    const std::int64_t c = cell_of_[i];
+    const std::int64_t ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
+    for (std::int64_t dz = -1; dz <= 1; ++dz) {
+      const std::int64_t jz = (iz + dz + nz) % nz;
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const std::int64_t jy = iy + dy;
+        if (jy < 0 || jy >= ny) continue;
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const std::int64_t jx = ix + dx;
+          if (jx < 0 || jx >= nx) continue;
+          const std::size_t cj = static_cast<std::size_t>((jz * ny + jy) * nx + jx);
+          for (std::uint32_t m = cell_start_[cj]; m < cell_start_[cj + 1]; ++m) {
+            const std::uint32_t j = cell_members_[m];
+            if (j <= i) continue;
+            const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j];
+            const double ddz = min_image_z(p.z[i] - p.z[j]);
+            if (ddx * ddx + ddy * ddy + ddz * ddz < rc2) f(j);
+          }
+        }
+      }
+    }
+  };
+
+  // Two passes (count, fill), each parallel over i and independent of the thread count.
+  std::vector<std::uint32_t> start(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t count = 0;
+    for_neighbours(i, [&](std::uint32_t) { ++count; });
+    start[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<std::uint32_t> partner(start[n]);
+  std::vector<Vec3> springs(start[n]);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t k = start[i];
+    for_neighbours(i, [&](std::uint32_t j) { partner[k++] = j; });
+    std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
+    // Carry the contact history over from the previous list (both lists are sorted by j).
+    if (start_.size() == n + 1) {
+      std::uint32_t o = start_[i];
+      for (std::uint32_t m = start[i]; m < start[i + 1]; ++m) {
+        while (o < start_[i + 1] && pair_j_[o] < partner[m]) ++o;
+        if (o < start_[i + 1] && pair_j_[o] == partner[m]) springs[m] = springs_[o];
+      }
+    }
+  }
+  start_ = std::move(start);
+  pair_j_ = std::move(partner);
+  springs_ = std::move(springs);
+  ref_ = p;
+  ++rebuilds_;
+  build_incidence();
+}
+
+void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,
+                            std::vector<std::uint32_t> partner, std::vector<Vec3> springs) {
+  if (start.size() != reference.size() + 1 || partner.size() != springs.size() ||
+      (start.empty() ? 0 : start.back()) != partner.size())
+    throw std::invalid_argument("inconsistent neighbour list in checkpoint");
+  ref_ = std::move(reference);
+  start_ = std::move(start);
+  pair_j_ = std::move(partner);
+  springs_ = std::move(springs);
+  build_incidence();
+}
+
+void NeighbourList::build_incidence() {
+  const std::size_t n = start_.size() - 1;
+  inc_start_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    inc_start_[i + 1] += start_[i + 1] - start_[i];
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) ++inc_start_[pair_j_[k] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) inc_start_[i + 1] += inc_start_[i];
+  inc_.resize(inc_start_[n]);
+  std::vector<std::uint32_t> fill(inc_start_.begin(), inc_start_.end() - 1);
+  // Ascending pair index, so each particle's sum runs in a fixed order.
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      inc_[fill[i]++] = static_cast<std::int64_t>(k);
+      inc_[fill[pair_j_[k]]++] = -static_cast<std::int64_t>(k) - 1;
+    }
+}
+
+}  // namespace rheodrum

@@ -1,0 +1,62 @@
+#pragma once
+// Verlet list built from a cell list, periodic along z, as a half list (i < j) in CSR form.
+// It also owns the per-pair contact history (the tangential springs), which survives rebuilds,
+// and the incidence lists that let forces be gathered per particle without atomics.
+#include <cstdint>
+#include <vector>
+
+#include "ParticleData.hpp"
+
+namespace rheodrum {
+
+class NeighbourList {
+ public:
+  NeighbourList(double cutoff, double skin, double length_z)
+      : cutoff_(cutoff), skin_(skin), lz_(length_z) {}
+
+  // True when some particle moved more than skin/2 since the last build.
+  bool needs_rebuild(const VecArray& position) const;
+  // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
+  void build(const VecArray& position);
+
+  std::size_t pair_count() const { return pair_j_.size(); }
+  std::size_t rebuild_count() const { return rebuilds_; }
+
+  // Pairs of particle i (as first member) are start()[i] .. start()[i+1].
+  const std::vector<std::uint32_t>& start() const { return start_; }
+  const std::vector<std::uint32_t>& partner() const { return pair_j_; }
+  std::vector<Vec3>& springs() { return springs_; }
+  const std::vector<Vec3>& springs() const { return springs_; }
+
+  // Every pair touching particle p: incidence_start()[p] .. [p+1]; entries are pair indices,
+  // negated-and-offset (-(k+1)) where p is the second member.
+  const std::vector<std::uint32_t>& incidence_start() const { return inc_start_; }
+  const std::vector<std::int64_t>& incidence() const { return inc_; }
+
+  // Checkpoint support: the exact list state, so a resumed run continues bit for bit.
+  const VecArray& reference_positions() const { return ref_; }
+  void restore(VecArray reference, std::vector<std::uint32_t> start, std::vector<std::uint32_t> partner,
+               std::vector<Vec3> springs);
+
+  double length_z() const { return lz_; }
+  double min_image_z(double dz) const {
+    if (dz > 0.5 * lz_) return dz - lz_;
+    if (dz < -0.5 * lz_) return dz + lz_;
+    return dz;
+  }
+
+ private:
+  void build_incidence();
+
+  double cutoff_, skin_, lz_;
+  std::size_t rebuilds_ = 0;
+  VecArray ref_;
+  std::vector<std::uint32_t> start_, pair_j_;
+  std::vector<Vec3> springs_;
+  std::vector<std::uint32_t> inc_start_;
+  std::vector<std::int64_t> inc_;
+  // Cell list scratch, kept to avoid allocation on each rebuild.
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
+};
+
+}  // namespace rheodrum

@@ -1,0 +1,192 @@
+#include "System.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace rheodrum {
+
+double SystemParameters::bead_mass() const {
+  return bead_density * std::numbers::pi / 6.0 * bead_diameter * bead_diameter * bead_diameter;
+}
+
+namespace {
+PairParameters bead_bead_parameters(const SystemParameters& p) {
+  const double m = p.bead_mass(), a = p.bead_radius(), I = p.bead_inertia();
+  return make_pair_parameters(p.bead_material, 0.5 * m, 2.0 / m + 2.0 * a * a / I, p.tangential_model);
+}
+PairParameters bead_wall_parameters(const SystemParameters& p) {
+  const double m = p.bead_mass(), a = p.bead_radius(), I = p.bead_inertia();
+  return make_pair_parameters(p.wall_material, m, 1.0 / m + a * a / I, p.tangential_model);
+}
+}  // namespace
+
+System::System(const SystemParameters& p)
+    : p_(p),
+      nl_(p.bead_diameter, p.skin, p.length_z),
+      wall_(p.drum_radius, 0.0),
+      bb_(bead_bead_parameters(p), p.clip_normal, p.dt),
+      bw_(bead_wall_parameters(p), p.clip_normal, p.dt) {}
+
+void System::initialise(bool rebuild_list) {
+  wall_springs_.resize(pd_.size());
+  if (rebuild_list || nl_.needs_rebuild(pd_.position)) nl_.build(pd_.position);
+  compute_forces();
+}
+
+void System::compute_forces() {
+  const double a = p_.bead_radius();
+  const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
+  Offence worst = compute_pair_forces(pd_, nl_, bb_, a, limit, pair_buf_);
+  if (p_.wall) {
+    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_));
+  } else {
+    wall_buf_.force.assign(pd_.size(), Vec3{});
+    wall_buf_.torque.assign(pd_.size(), Vec3{});
+    wall_buf_.touching.assign(pd_.size(), 0);
+  }
+  if (worst.any()) report_blow_up(worst, "overlap");
+
+  // Gather per particle in a fixed order.
+  const double m = p_.bead_mass();
+  const Vec3 weight = m * p_.gravity;
+  const auto& inc_start = nl_.incidence_start();
+  const auto& inc = nl_.incidence();
+  const std::size_t n = pd_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = weight + wall_buf_.force[i];
+    Vec3 nft{};
+    for (std::uint32_t e = inc_start[i]; e < inc_start[i + 1]; ++e) {
+      const std::int64_t k = inc[e];
+      if (k >= 0) {
+        f += pair_buf_.force[static_cast<std::size_t>(k)];
+        nft += pair_buf_.n_cross_ft[static_cast<std::size_t>(k)];
+      } else {
+        f -= pair_buf_.force[static_cast<std::size_t>(-k - 1)];
+        nft += pair_buf_.n_cross_ft[static_cast<std::size_t>(-k - 1)];
+      }
+    }
+    pd_.force.set(i, f);
+    pd_.torque.set(i, wall_buf_.torque[i] - a * nft);
+  }
+}
+
+void System::step() {
+  const double dt = p_.dt, lz = p_.length_z;
+  const double half_dt_m = 0.5 * dt / p_.bead_mass();
+  const double half_dt_I = 0.5 * dt / p_.bead_inertia();
+  auto& x = pd_.position;
+  auto& v = pd_.velocity;
+  auto& w = pd_.angular_velocity;
+  const auto& f = pd_.force;
+  const auto& t = pd_.torque;
+  const std::size_t n = pd_.size();
+
+  // First half kick and drift.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    v.x[i] += half_dt_m * f.x[i];
+    v.y[i] += half_dt_m * f.y[i];
+    v.z[i] += half_dt_m * f.z[i];
+    w.x[i] += half_dt_I * t.x[i];
+    w.y[i] += half_dt_I * t.y[i];
+    w.z[i] += half_dt_I * t.z[i];
+    x.x[i] += dt * v.x[i];
+    x.y[i] += dt * v.y[i];
+    double z = x.z[i] + dt * v.z[i];
+    if (z >= lz) z -= lz;
+    else if (z < 0) z += lz;
+    x.z[i] = z;
+  }
+  // Non-finite values are caught here, before they reach the neighbour list.
+  Offence bad;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x.x[i] + x.y[i] + x.z[i] + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i])) {
+      bad.consider(std::numeric_limits<double>::infinity(), static_cast<std::int64_t>(i), -2);
+      break;
+    }
+  if (bad.any()) report_blow_up(bad, "non-finite");
+
+  if (nl_.needs_rebuild(x)) nl_.build(x);
+  wall_angle_ += wall_.omega() * dt;
+  ++step_;
+  compute_forces();
+
+  // Second half kick.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    v.x[i] += half_dt_m * f.x[i];
+    v.y[i] += half_dt_m * f.y[i];
+    v.z[i] += half_dt_m * f.z[i];
+    w.x[i] += half_dt_I * t.x[i];
+    w.y[i] += half_dt_I * t.y[i];
+    w.z[i] += half_dt_I * t.z[i];
+  }
+}
+
+void System::report_blow_up(const Offence& o, const char* what) const {
+  std::ostringstream msg;
+  const double tc = std::min(p_.bead_material.contact_duration, p_.wall_material.contact_duration);
+  msg << "blow-up at step " << step_ << " (t = " << time() << " s): ";
+  if (std::string(what) == "overlap") {
+    msg << "particle " << pd_.id[static_cast<std::size_t>(o.particle)] << " overlaps "
+        << (o.other == -1 ? std::string("the drum wall")
+                          : "particle " + std::to_string(pd_.id[static_cast<std::size_t>(o.other)]))
+        << " by " << 100.0 * o.value / p_.bead_diameter << " % of d (limit "
+        << 100.0 * p_.overlap_limit_fraction << " %)";
+  } else {
+    msg << "particle " << pd_.id[static_cast<std::size_t>(o.particle)] << " has a non-finite position or velocity";
+  }
+  msg << ". Likely cause: time step too large (integration.dt = " << p_.dt << " s, t_c/dt = " << tc / p_.dt
+      << "; stable down to about t_c/20), or beads started overlapping.";
+  throw BlowUpError(msg.str());
+}
+
+std::vector<ContactRecord> System::contacts() const {
+  std::vector<ContactRecord> out;
+  const auto& start = nl_.start();
+  const auto& partner = nl_.partner();
+  const auto& x = pd_.position;
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      if (!pair_buf_.touching[k]) continue;
+      const std::uint32_t j = partner[k];
+      const Vec3 b{x.x[i] - x.x[j], x.y[i] - x.y[j], nl_.min_image_z(x.z[i] - x.z[j])};
+      out.push_back({pd_.id[i], pd_.id[j], pair_buf_.force[k], b});
+    }
+  for (std::size_t i = 0; i < pd_.size(); ++i)
+    if (wall_buf_.touching[i]) out.push_back({pd_.id[i], -1, wall_buf_.force[i], x.get(i) - wall_buf_.contact_point[i]});
+  return out;
+}
+
+Energies System::energies() const {
+  Energies e;
+  const double m = p_.bead_mass(), I = p_.bead_inertia();
+  for (std::size_t i = 0; i < pd_.size(); ++i) {
+    const Vec3 v = pd_.velocity.get(i), w = pd_.angular_velocity.get(i);
+    e.kinetic_translational += 0.5 * m * dot(v, v);
+    e.kinetic_rotational += 0.5 * I * dot(w, w);
+    e.gravitational -= m * dot(p_.gravity, pd_.position.get(i));
+  }
+  const double a = p_.bead_radius();
+  const auto& start = nl_.start();
+  const auto& partner = nl_.partner();
+  const auto& x = pd_.position;
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const Vec3 d{x.x[i] - x.x[j], x.y[i] - x.y[j], nl_.min_image_z(x.z[i] - x.z[j])};
+      const double ov = 2 * a - norm(d);
+      if (ov > 0) e.elastic_normal += 0.5 * bb_.parameters().kn * ov * ov;
+    }
+  if (p_.wall)
+    for (std::size_t i = 0; i < pd_.size(); ++i) {
+      const double r = std::hypot(x.x[i], x.y[i]);
+      const double ov = r + a - p_.drum_radius;
+      if (ov > 0) e.elastic_normal += 0.5 * bw_.parameters().kn * ov * ov;
+    }
+  return e;
+}
+
+}  // namespace rheodrum

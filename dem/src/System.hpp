@@ -1,0 +1,94 @@
+#pragma once
+// One DEM system: monodisperse beads in a rotating drum, periodic along z, under gravity.
+// Owns the particle data, the neighbour list, the contact evaluators and the integrator step.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "ContactLaw.hpp"
+#include "DrumWall.hpp"
+#include "NeighbourList.hpp"
+#include "PairForce.hpp"
+#include "ParticleData.hpp"
+#include "WallForce.hpp"
+
+namespace rheodrum {
+
+struct SystemParameters {
+  double bead_diameter = 3e-3;
+  double bead_density = 2500;
+  double drum_radius = 0.225;
+  double length_z = 0.024;
+  bool wall = true;                  // false: no drum (isolated collisions)
+  Vec3 gravity{0, -9.81, 0};
+  Material bead_material, wall_material;
+  TangentialModel tangential_model = TangentialModel::Paper;
+  bool clip_normal = true;
+  double dt = 1.23e-6;
+  double skin = 0.3e-3;              // Verlet skin [m]
+  double overlap_limit_fraction = 0.05;  // of d: beyond it the run stops
+
+  double bead_radius() const { return 0.5 * bead_diameter; }
+  double bead_mass() const;
+  double bead_inertia() const { return 0.4 * bead_mass() * bead_radius() * bead_radius(); }
+};
+
+// A contact as written to snapshots: j = -1 for the wall; force on i; branch = x_i - x_j
+// (for the wall, from the contact point to the bead centre).
+struct ContactRecord {
+  std::int64_t i, j;
+  Vec3 force, branch;
+};
+
+struct Energies {
+  double kinetic_translational = 0, kinetic_rotational = 0, elastic_normal = 0, gravitational = 0;
+  double total() const { return kinetic_translational + kinetic_rotational + elastic_normal + gravitational; }
+};
+
+class System {
+ public:
+  explicit System(const SystemParameters& p);
+
+  const SystemParameters& parameters() const { return p_; }
+  ParticleData& particles() { return pd_; }
+  const ParticleData& particles() const { return pd_; }
+  NeighbourList& neighbours() { return nl_; }
+  const NeighbourList& neighbours() const { return nl_; }
+  std::vector<Vec3>& wall_springs() { return wall_springs_; }
+  const std::vector<Vec3>& wall_springs() const { return wall_springs_; }
+  const PairParameters& bead_bead() const { return bb_.parameters(); }
+  const PairParameters& bead_wall() const { return bw_.parameters(); }
+
+  void set_omega(double omega) { wall_.set_omega(omega); }
+  double omega() const { return wall_.omega(); }
+  double wall_angle() const { return wall_angle_; }
+  std::int64_t step_count() const { return step_; }
+  double time() const { return static_cast<double>(step_) * p_.dt; }
+  void set_clock(std::int64_t step, double wall_angle) { step_ = step; wall_angle_ = wall_angle; }
+
+  // After positions/velocities are set (or restored): (re)build the list if needed and
+  // compute forces, so the next step can start with its half kick.
+  void initialise(bool rebuild_list = true);
+  // One velocity-Verlet step. Throws BlowUpError.
+  void step();
+
+  std::vector<ContactRecord> contacts() const;
+  Energies energies() const;
+
+ private:
+  void compute_forces();
+  [[noreturn]] void report_blow_up(const Offence& o, const char* what) const;
+
+  SystemParameters p_;
+  ParticleData pd_;
+  NeighbourList nl_;
+  DrumWall wall_;
+  ContactLaw bb_, bw_;
+  std::vector<Vec3> wall_springs_;
+  PairForceBuffers pair_buf_;
+  WallForceBuffers wall_buf_;
+  std::int64_t step_ = 0;
+  double wall_angle_ = 0;
+};
+
+}  // namespace rheodrum
