@@ -1,0 +1,139 @@
+#include "ContactExperiment.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rheodrum {
+
+NormalLawPrediction predict_normal_collision(double delta, double tc, bool clipped) {
+  if (!clipped || delta >= 1.0) return {delta, tc};
+  // ξ(t) = (v0/ω) e^{-βt} sin ωt with ω = π/t_c, β = -ln δ / t_c (v0 = 1 without loss).
+  const double w = std::numbers::pi / tc, beta = -std::log(delta) / tc;
+  const auto xi = [&](double t) { return std::exp(-beta * t) * std::sin(w * t) / w; };
+  const auto rate = [&](double t) { return std::exp(-beta * t) * (std::cos(w * t) - beta / w * std::sin(w * t)); };
+  // The force k ξ + c ξ̇ (per unit mass ω0² ξ + 2β ξ̇) first vanishes in (t_c/2, t_c).
+  const auto force = [&](double t) { return (w * w + beta * beta) * xi(t) + 2.0 * beta * rate(t); };
+  double lo = 0.5 * tc, hi = tc;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (force(mid) > 0 ? lo : hi) = mid;
+  }
+  const double t = 0.5 * (lo + hi);
+  const double v_out = -rate(t);  // then force-free flight until the overlap closes
+  return {v_out, t + xi(t) / v_out};
+}
+
+double predict_sticking_tangential_restitution(const PairParameters& p, double sigma, double duration) {
+  const double w0sq = p.kt * sigma, beta = 0.5 * p.ct * sigma;
+  const double wd = std::sqrt(w0sq - beta * beta);  // underdamped for every physical δ
+  const double t = duration;
+  return -std::exp(-beta * t) * (std::cos(wd * t) - beta / wd * std::sin(wd * t));
+}
+
+namespace {
+
+struct Probe {
+  double overlap;
+  Vec3 normal;  // from the second body to the first
+};
+
+Probe probe(const System& s, bool wall) {
+  const ParticleData& pd = s.particles();
+  const SystemParameters& p = s.parameters();
+  const double a = p.bead_radius();
+  if (wall) {
+    const Vec3 x = pd.position.get(0);
+    const double r = std::hypot(x.x, x.y);
+    return {r + a - p.drum_radius, Vec3{-x.x / r, -x.y / r, 0}};
+  }
+  const Vec3 d = pd.position.get(0) - pd.position.get(1);
+  const double r = norm(d);
+  return {2 * a - r, (1.0 / r) * d};
+}
+
+// Velocity of bead 0's contact point relative to the other body's.
+Vec3 contact_velocity(const System& s, bool wall, const Vec3& n) {
+  const ParticleData& pd = s.particles();
+  const double a = s.parameters().bead_radius();
+  const Vec3 v0 = pd.velocity.get(0) + cross(pd.angular_velocity.get(0), -a * n);
+  if (wall) return v0;  // the drum is at rest
+  return v0 - (pd.velocity.get(1) + cross(pd.angular_velocity.get(1), a * n));
+}
+
+}  // namespace
+
+CollisionMeasurement run_collision(const SystemParameters& base, const CollisionSetup& c) {
+  if (!(c.speed > 0)) throw std::invalid_argument("--speed must be > 0 (m/s)");
+  if (!(c.angle_deg >= 0 && c.angle_deg < 90)) throw std::invalid_argument("--angle must be in [0, 90) degrees");
+  const bool wall = c.pair == CollisionPair::BeadWall;
+  SystemParameters p = base;
+  p.wall = wall;
+  p.gravity = Vec3{};
+  p.length_z = 20 * p.bead_diameter;
+  System s(p);
+  ParticleData& pd = s.particles();
+  const double a = p.bead_radius(), gap = 0.01 * p.bead_diameter;
+  const double th = c.angle_deg * std::numbers::pi / 180.0;
+  const double vn = c.speed * std::cos(th), vt = c.speed * std::sin(th);
+  const double zmid = 0.5 * p.length_z;
+  if (wall) {
+    // At the bottom of the drum, moving down (normal: +y) and along x.
+    pd.resize(1);
+    pd.position.set(0, {0, -(p.drum_radius - a - gap), zmid});
+    pd.velocity.set(0, {vt, -vn, 0});
+  } else {
+    // Along x (normal from bead 1 to bead 0: -x), sliding past each other along y.
+    pd.resize(2);
+    pd.position.set(0, {-a - 0.5 * gap, 0, zmid});
+    pd.position.set(1, {a + 0.5 * gap, 0, zmid});
+    pd.velocity.set(0, {0.5 * vn, 0.5 * vt, 0});
+    pd.velocity.set(1, {-0.5 * vn, -0.5 * vt, 0});
+  }
+  s.initialise(true);
+
+  const Material& m = wall ? p.wall_material : p.bead_material;
+  CollisionMeasurement out;
+  out.material = m;
+  out.dt = p.dt;
+  out.predicted = predict_normal_collision(m.normal_restitution, m.contact_duration, p.clip_normal);
+  {
+    const double mass = p.bead_mass(), I = p.bead_inertia();
+    const double sigma = wall ? 1.0 / mass + a * a / I : 2.0 / mass + 2.0 * a * a / I;
+    out.predicted_tangential_restitution =
+        predict_sticking_tangential_restitution(wall ? s.bead_wall() : s.bead_bead(), sigma, out.predicted.duration);
+  }
+
+  Probe before = probe(s, wall);
+  const Vec3 n0 = before.normal;
+  const Vec3 u_in = contact_velocity(s, wall, n0);
+  const Vec3 v_cm_in = pd.velocity.get(0);
+  double t_start = -1, t_end = -1;
+  const auto max_steps = static_cast<std::int64_t>(20.0 * (m.contact_duration + gap / c.speed) / p.dt) + 100;
+  for (std::int64_t k = 0; k < max_steps && t_end < 0; ++k) {
+    const double t_prev = s.time();
+    s.step();
+    const Probe now = probe(s, wall);
+    // Linear interpolation of the overlap's zero crossing within the step.
+    const double frac = before.overlap / (before.overlap - now.overlap);
+    if (t_start < 0 && now.overlap > 0) t_start = t_prev + frac * p.dt;
+    else if (t_start >= 0 && now.overlap <= 0) t_end = t_prev + frac * p.dt;
+    before = now;
+  }
+  if (t_end < 0) throw std::runtime_error("the collision did not end within 20 contact durations");
+
+  const Vec3 n1 = before.normal;
+  const Vec3 u_out = contact_velocity(s, wall, n1);
+  out.duration = t_end - t_start;
+  out.normal_restitution = -dot(u_out, n1) / dot(u_in, n0);
+  const Vec3 ut_in = u_in - dot(u_in, n0) * n0;
+  const Vec3 ut_out = u_out - dot(u_out, n1) * n1;
+  const double ut_in_len = norm(ut_in);
+  out.tangential_restitution = ut_in_len > 1e-9 * c.speed ? -dot(ut_out, ut_in) / (ut_in_len * ut_in_len) : 0.0;
+  const Vec3 dv = pd.velocity.get(0) - v_cm_in;
+  const double dvn = dot(dv, n0);
+  out.impulse_ratio = std::abs(dvn) > 0 ? norm(dv - dvn * n0) / std::abs(dvn) : 0.0;
+  return out;
+}
+
+}  // namespace rheodrum

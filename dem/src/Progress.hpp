@@ -1,0 +1,38 @@
+#pragma once
+// Progress of a long run on stderr: phase, simulated time, steps, particle-steps per second,
+// ETA. On a terminal it redraws one line; otherwise (logs, CI) it prints a line every while.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace rheodrum {
+
+class Progress {
+ public:
+  Progress(std::int64_t total_steps, std::size_t particles, bool quiet, std::FILE* log = nullptr);
+
+  // Called every step with the step just completed; cheap unless it is time to print.
+  void update(std::int64_t step, double sim_time, const std::string& phase) {
+    if ((step & 255) == 0 || step == total_) maybe_print(step, sim_time, phase);
+  }
+  void finish(std::int64_t step, double sim_time);
+  // Particle-steps per second since construction.
+  double rate(std::int64_t step) const;
+
+ private:
+  void maybe_print(std::int64_t step, double sim_time, const std::string& phase);
+  std::string line(std::int64_t step, double sim_time, const std::string& phase) const;
+
+  using clock = std::chrono::steady_clock;
+  std::int64_t total_;
+  std::size_t particles_;
+  bool quiet_, tty_;
+  std::FILE* log_;
+  clock::time_point start_, last_print_, last_log_;
+  std::int64_t first_step_ = -1;
+};
+
+std::string format_duration(double seconds);
+
+}  // namespace rheodrum

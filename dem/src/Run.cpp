@@ -1,0 +1,182 @@
+#include "Run.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "Checkpoint.hpp"
+#include "LatticeFill.hpp"
+#include "Progress.hpp"
+#include "SnapshotWriter.hpp"
+
+namespace rheodrum {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Phases {
+  std::int64_t settle = 0, spinup = 0, sampling = 0;
+  std::int64_t sampling_start() const { return settle + spinup; }
+  std::int64_t total() const { return settle + spinup + sampling; }
+  const char* name(std::int64_t step) const {
+    return step < settle ? "settle" : step < sampling_start() ? "spin-up" : "sampling";
+  }
+};
+
+std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
+
+std::string now_text() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+  return buf;
+}
+
+void prepare_directory(const RunOptions& o) {
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec || !fs::is_directory(o.out_dir))
+    throw RunError(o.out_dir + ": cannot create output directory" + (ec ? ": " + ec.message() : std::string()));
+  const std::string probe = o.out_dir + "/.write-test";
+  {
+    std::ofstream f(probe);
+    if (!f || !(f << "x") || !f.flush()) throw RunError(o.out_dir + ": output directory is not writable");
+  }
+  fs::remove(probe, ec);
+  const bool has_run = fs::exists(o.out_dir + "/" + checkpoint_file) || fs::exists(o.out_dir + "/" + final_file);
+  if (has_run && !o.resume)
+    throw RunError(o.out_dir + ": already holds a run; pass --resume to continue it, or choose another --out");
+  if (o.resume && !fs::exists(o.out_dir + "/" + checkpoint_file))
+    throw RunError(o.out_dir + ": nothing to resume (no " + std::string(checkpoint_file) + ")");
+}
+
+struct LogFile {
+  explicit LogFile(const std::string& path) : f(std::fopen(path.c_str(), "a")) {
+    if (!f) throw RunError(path + ": cannot open log");
+  }
+  ~LogFile() { std::fclose(f); }
+  std::FILE* f;
+};
+
+}  // namespace
+
+RunResult run_case(const CaseConfig& c, const RunOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  prepare_directory(o);
+  if (o.resume && fs::exists(o.out_dir + "/" + final_file)) {
+    if (!o.quiet) std::fprintf(stderr, "%s: run already complete\n", o.out_dir.c_str());
+    return {true, 0, 0};
+  }
+  const std::string init_ckpt = o.init_from.empty() ? "" : o.init_from + "/" + checkpoint_file;
+  if (!o.init_from.empty() && !fs::exists(o.init_from + "/" + final_file))
+    throw RunError(o.init_from + ": is not a finished run (no " + std::string(final_file) + "); cannot start from it");
+
+  const SystemParameters sp = c.system_parameters();
+  Phases ph;
+  ph.settle = o.init_from.empty() ? steps_for(c.settle_time, c.dt) : 0;
+  ph.spinup = steps_for(c.spinup_time, c.dt);
+  ph.sampling = c.snapshots * c.sample_interval;
+  // The case, and where the run starts from, identify it: resume refuses anything else.
+  const std::uint64_t fingerprint =
+      fnv1a(o.init_from.data(), o.init_from.size(), fnv1a(c.source.data(), c.source.size()));
+
+  LogFile log(o.out_dir + "/log.txt");
+  {
+    const std::string case_path = o.out_dir + "/case.toml";
+    std::ofstream f(case_path + ".tmp");
+    f << c.source;
+    if (!f.flush()) throw RunError(case_path + ": cannot write");
+    f.close();
+    commit_file(case_path + ".tmp", case_path);
+  }
+
+  System s(sp);
+  const std::int64_t n_beads = c.resolved_bead_count();
+  if (o.resume) {
+    const CheckpointHeader h = read_checkpoint(o.out_dir + "/" + checkpoint_file, s);
+    if (h.fingerprint != fingerprint)
+      throw RunError(o.out_dir + "/" + checkpoint_file +
+                     ": belongs to a different case, overrides or starting state; resume with the same ones");
+  } else if (!init_ckpt.empty()) {
+    const CheckpointHeader h = read_checkpoint(init_ckpt, s);
+    if (h.particles != n_beads)
+      throw RunError(init_ckpt + ": holds " + std::to_string(h.particles) + " beads, the case needs " +
+                     std::to_string(n_beads));
+    s.set_clock(0, 0.0);
+  } else {
+    FillParameters fp{n_beads, sp.bead_diameter, sp.drum_radius, sp.length_z, c.initial_speed, c.seed};
+    try {
+      lattice_fill(fp, s.particles());
+    } catch (const std::invalid_argument& e) {
+      throw RunError(std::string("drum.fill / beads.count: ") + e.what());
+    }
+    s.set_omega(0.0);
+    s.initialise(true);
+  }
+
+  const std::size_t n = s.particles().size();
+  std::fprintf(log.f, "%s rheodrum dem %s: %s run in %s, %zu beads, dt = %.6g s, %d threads\n", now_text().c_str(),
+               RHEODRUM_VERSION, o.resume ? "resumed" : (o.init_from.empty() ? "fresh" : "chained"),
+               o.out_dir.c_str(), n, c.dt, omp_get_max_threads());
+  std::fprintf(log.f, "  phases [steps]: settle %lld, spin-up %lld, sampling %lld (%lld snapshots every %lld)%s%s\n",
+               static_cast<long long>(ph.settle), static_cast<long long>(ph.spinup),
+               static_cast<long long>(ph.sampling), static_cast<long long>(c.snapshots),
+               static_cast<long long>(c.sample_interval), o.init_from.empty() ? "" : ", from ",
+               o.init_from.c_str());
+  if (o.resume) std::fprintf(log.f, "  resuming at step %lld\n", static_cast<long long>(s.step_count()));
+  std::fflush(log.f);
+
+  SnapshotWriter writer(o.out_dir, {c.rpm, c.source, c.write_contacts});
+  const double t0 = static_cast<double>(ph.sampling_start()) * c.dt;
+  const double dt_sample = static_cast<double>(c.sample_interval) * c.dt;
+  Progress progress(ph.total(), n, o.quiet, log.f);
+  const std::int64_t first = s.step_count();
+
+  const auto checkpoint = [&] {
+    write_checkpoint(o.out_dir + "/" + checkpoint_file, s, fingerprint);
+    const Energies e = s.energies();
+    std::fprintf(log.f, "  step %lld t = %.6g s: checkpoint; kinetic %.6g J (rotational %.6g J), contacts %zu\n",
+                 static_cast<long long>(s.step_count()), s.time(), e.kinetic_translational + e.kinetic_rotational,
+                 e.kinetic_rotational, s.contacts().size());
+    std::fflush(log.f);
+  };
+
+  try {
+    while (s.step_count() < ph.total()) {
+      s.set_omega(s.step_count() < ph.settle ? 0.0 : c.omega());
+      s.step();
+      const std::int64_t k = s.step_count();
+      if (k > ph.sampling_start() && (k - ph.sampling_start()) % c.sample_interval == 0) {
+        const std::int64_t index = (k - ph.sampling_start()) / c.sample_interval;
+        writer.write(s, SnapshotWriter::snapshot_name(index), index);
+        writer.write_xdmf(index, n, t0, dt_sample);
+      }
+      if (k % c.checkpoint_interval == 0 && k < ph.total()) checkpoint();
+      progress.update(k, s.time(), ph.name(k - 1));
+      if (o.stop_at >= 0 && k >= o.stop_at && k < ph.total()) {
+        checkpoint();
+        return {false, k - first, progress.rate(k)};
+      }
+    }
+  } catch (const BlowUpError& e) {
+    std::fprintf(log.f, "%s\n", e.what());
+    throw;
+  }
+  // The final state: a checkpoint (for --resume and for the next speed of a sweep), then
+  // final.h5, whose presence says the run is complete.
+  checkpoint();
+  writer.write(s, final_file, c.snapshots);
+  progress.finish(s.step_count(), s.time());
+  const double rate = progress.rate(s.step_count());
+  std::fprintf(log.f, "%s complete: %lld steps in this invocation, %.4g particle-steps/s\n\n", now_text().c_str(),
+               static_cast<long long>(s.step_count() - first), rate);
+  return {true, s.step_count() - first, rate};
+}
+
+}  // namespace rheodrum

@@ -1,0 +1,144 @@
+// The `dem` command: run a drum case, sweep its speeds, or measure one collision.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "BlowUp.hpp"
+#include "CaseConfig.hpp"
+#include "Checkpoint.hpp"
+#include "ContactExperiment.hpp"
+#include "Hdf5File.hpp"
+#include "Run.hpp"
+
+using namespace rheodrum;
+
+namespace {
+
+struct CommonOptions {
+  std::string case_path, out_dir;
+  int threads = 0;
+  bool resume = false, quiet = false;
+  std::vector<std::string> overrides;
+};
+
+void add_common(CLI::App* app, CommonOptions& o) {
+  app->add_option("case", o.case_path, "Case file (TOML), see docs/dem-case-file.md")->required();
+  app->add_option("--out", o.out_dir, "Output directory")->required();
+  app->add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
+  app->add_flag("--resume", o.resume, "Continue the run in --out from its last checkpoint");
+  app->add_option("--set", o.overrides, "Override a case key: section.key=value (TOML value); repeatable");
+  app->add_flag("--quiet", o.quiet, "No progress on stderr");
+}
+
+std::string rpm_dir(double rpm) {
+  char buf[32];
+  if (rpm == std::round(rpm)) std::snprintf(buf, sizeof buf, "rpm%02d", static_cast<int>(rpm));
+  else std::snprintf(buf, sizeof buf, "rpm%g", rpm);
+  return buf;
+}
+
+void report(const std::string& dir, const RunResult& r) {
+  if (r.complete) std::printf("%s: complete (%.3g particle-steps/s)\n", dir.c_str(), r.particle_steps_per_second);
+  else std::printf("%s: stopped at a checkpoint; continue with --resume\n", dir.c_str());
+}
+
+int contact_command(const std::string& case_path, const std::string& pair, const CollisionSetup& setup_in,
+                    double dt, bool no_clip, const std::string& model) {
+  std::vector<std::string> overrides;
+  if (no_clip) overrides.push_back("contact.clip_normal_force=false");
+  if (!model.empty()) overrides.push_back("contact.tangential_model=\"" + model + "\"");
+  const CaseConfig c = load_case(case_path, overrides);
+  SystemParameters p = c.system_parameters();
+  if (dt > 0) p.dt = dt;
+  CollisionSetup setup = setup_in;
+  setup.pair = pair == "bead-wall" ? CollisionPair::BeadWall : CollisionPair::BeadBead;
+  const CollisionMeasurement m = run_collision(p, setup);
+  std::printf("%s collision at %g m/s, %g deg from the normal; dt = %g s (t_c/dt = %.1f); normal force %s; "
+              "tangential model %s\n",
+              pair.c_str(), setup.speed, setup.angle_deg, m.dt, m.material.contact_duration / m.dt,
+              p.clip_normal ? "clipped at 0" : "not clipped", p.tangential_model == TangentialModel::Paper ? "paper" : "yade");
+  std::printf("%-30s %12s %12s %14s\n", "", "measured", "table", "linear law");
+  std::printf("%-30s %12.5f %12.5f %14.5f\n", "normal restitution", m.normal_restitution,
+              m.material.normal_restitution, m.predicted.restitution);
+  std::printf("%-30s %12.5g %12.5g %14.5g\n", "contact duration [s]", m.duration, m.material.contact_duration,
+              m.predicted.duration);
+  std::printf("%-30s %12.5f %12.5f %14.5f  (if it sticks throughout)\n", "tangential restitution",
+              m.tangential_restitution, m.material.tangential_restitution, m.predicted_tangential_restitution);
+  std::printf("%-30s %12.5f %12.5f %14s\n", "impulse ratio |dv_t|/|dv_n|", m.impulse_ratio, m.material.friction,
+              "(= mu_c if sliding)");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rheodrum DEM: glass beads in a rotating drum (see README.md)"};
+  app.set_version_flag("--version", std::string("rheodrum dem ") + RHEODRUM_VERSION);
+  app.require_subcommand(1);
+
+  CommonOptions run_o;
+  std::string init_from;
+  long long stop_at = -1;
+  CLI::App* run = app.add_subcommand("run", "Run one case: fill/settle (or --init), spin up, sample snapshots");
+  add_common(run, run_o);
+  run->add_option("--init", init_from, "Start from the final state of a finished run in this directory (no settling)");
+  run->add_option("--stop-at", stop_at, "Stop after checkpointing at this step (testing restarts)")->group("");
+
+  CommonOptions sweep_o;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run every speed of sweep.rpm in order, each from the previous one's final state, in DIR/rpmNN");
+  add_common(sweep, sweep_o);
+
+  std::string contact_case = RHEODRUM_DEFAULT_CASE, pair = "bead-bead", model;
+  CollisionSetup setup;
+  double dt = 0;
+  bool no_clip = false;
+  CLI::App* contact = app.add_subcommand("contact", "Measure one collision: restitution, duration, tangential restitution");
+  contact->add_option("--case", contact_case, "Case file giving materials and time step")->capture_default_str();
+  contact->add_option("--pair", pair, "bead-bead or bead-wall")->check(CLI::IsMember({"bead-bead", "bead-wall"}))
+      ->capture_default_str();
+  contact->add_option("--speed", setup.speed, "Approach speed [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  contact->add_option("--angle", setup.angle_deg, "Angle between approach velocity and normal [deg]")
+      ->check(CLI::Range(0.0, 89.999))->capture_default_str();
+  contact->add_option("--dt", dt, "Time step [s] (default: the case's integration.dt)")->check(CLI::PositiveNumber);
+  contact->add_flag("--no-clip", no_clip, "Let the normal force pull (the pure linear law)");
+  contact->add_option("--model", model, "Tangential parameters: paper or yade")->check(CLI::IsMember({"paper", "yade"}));
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run) {
+      const CaseConfig c = load_case(run_o.case_path, run_o.overrides);
+      RunOptions o{run_o.out_dir, run_o.threads, run_o.resume, init_from, stop_at, run_o.quiet};
+      report(run_o.out_dir, run_case(c, o));
+    } else if (*sweep) {
+      const CaseConfig base = load_case(sweep_o.case_path, sweep_o.overrides);
+      std::string previous;
+      for (const double rpm : base.sweep_rpm) {
+        std::vector<std::string> ov = sweep_o.overrides;
+        ov.push_back("drum.rpm=" + std::to_string(rpm));
+        const CaseConfig c = load_case(sweep_o.case_path, ov);
+        const std::string dir = sweep_o.out_dir + "/" + rpm_dir(rpm);
+        const bool started = std::filesystem::exists(dir + "/" + checkpoint_file);
+        RunOptions o{dir, sweep_o.threads, sweep_o.resume && started, previous, -1, sweep_o.quiet};
+        if (!sweep_o.quiet) std::fprintf(stderr, "sweep: %g rpm in %s\n", rpm, dir.c_str());
+        report(dir, run_case(c, o));
+        previous = dir;
+      }
+    } else if (*contact) {
+      return contact_command(contact_case, pair, setup, dt, no_clip, model);
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "dem: error: %s\n", e.what());
+    return 2;
+  } catch (const BlowUpError& e) {
+    std::fprintf(stderr, "dem: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+# GoogleTest suite, run through CTest (./Alltest).
+add_executable(dem_tests
+  dem/test_contact_law.cpp
+  dem/test_collision.cpp
+  dem/test_energy.cpp
+  dem/test_friction.cpp
+  dem/test_periodic.cpp
+  dem/test_restart.cpp
+  dem/test_bad_input.cpp
+)
+target_link_libraries(dem_tests PRIVATE rheodrum_dem GTest::gtest_main)
+target_compile_definitions(dem_tests PRIVATE
+  RHEODRUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DEM_EXECUTABLE="$<TARGET_FILE:dem>")
+add_dependencies(dem_tests dem)
+include(GoogleTest)
+gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
