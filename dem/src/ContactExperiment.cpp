@@ -73,8 +73,10 @@ CollisionMeasurement run_collision(const SystemParameters& base, const Collision
   p.length_z = 20 * p.bead_diameter;
   System s(p);
   ParticleData& pd = s.particles();
-  const double a = p.bead_radius(), gap = 0.01 * p.bead_diameter;
+  const double a = p.bead_radius();
   const double th = c.angle_deg * std::numbers::pi / 180.0;
+  // A gap closing in the same time at any angle, so the bodies meet close to where they start.
+  const double gap = 0.01 * p.bead_diameter * std::cos(th);
   const double vn = c.speed * std::cos(th), vt = c.speed * std::sin(th);
   const double zmid = 0.5 * p.length_z;
   if (wall) {
@@ -109,7 +111,7 @@ CollisionMeasurement run_collision(const SystemParameters& base, const Collision
   const Vec3 u_in = contact_velocity(s, wall, n0);
   const Vec3 v_cm_in = pd.velocity.get(0);
   double t_start = -1, t_end = -1;
-  const auto max_steps = static_cast<std::int64_t>(20.0 * (m.contact_duration + gap / c.speed) / p.dt) + 100;
+  const auto max_steps = static_cast<std::int64_t>(20.0 * (m.contact_duration + gap / vn) / p.dt) + 100;
   for (std::int64_t k = 0; k < max_steps && t_end < 0; ++k) {
     const double t_prev = s.time();
     s.step();
@@ -126,13 +128,17 @@ CollisionMeasurement run_collision(const SystemParameters& base, const Collision
   const Vec3 u_out = contact_velocity(s, wall, n1);
   out.duration = t_end - t_start;
   out.normal_restitution = -dot(u_out, n1) / dot(u_in, n0);
-  const Vec3 ut_in = u_in - dot(u_in, n0) * n0;
-  const Vec3 ut_out = u_out - dot(u_out, n1) * n1;
+  // The normal turns a little while the bodies slide past each other: tangential quantities
+  // are taken against the mean normal, the direction of a frictionless impulse.
+  Vec3 nm = n0 + n1;
+  nm *= 1.0 / norm(nm);
+  const Vec3 ut_in = u_in - dot(u_in, nm) * nm;
+  const Vec3 ut_out = u_out - dot(u_out, nm) * nm;
   const double ut_in_len = norm(ut_in);
   out.tangential_restitution = ut_in_len > 1e-9 * c.speed ? -dot(ut_out, ut_in) / (ut_in_len * ut_in_len) : 0.0;
   const Vec3 dv = pd.velocity.get(0) - v_cm_in;
-  const double dvn = dot(dv, n0);
-  out.impulse_ratio = std::abs(dvn) > 0 ? norm(dv - dvn * n0) / std::abs(dvn) : 0.0;
+  const double dvn = dot(dv, nm);
+  out.impulse_ratio = std::abs(dvn) > 0 ? norm(dv - dvn * nm) / std::abs(dvn) : 0.0;
   return out;
 }
 
