@@ -14,4 +14,6 @@ target_compile_definitions(dem_tests PRIVATE
   DEM_EXECUTABLE="$<TARGET_FILE:dem>")
 add_dependencies(dem_tests dem)
 include(GoogleTest)
-gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# One OpenMP thread per test: ctest runs tests side by side, and oversubscribed OpenMP spins.
+# (The thread-count test asks for 2 threads explicitly.)
+gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
