@@ -71,6 +71,25 @@ int contact_command(const std::string& case_path, const std::string& pair, const
   return 0;
 }
 
+// Derived quantities of a case, as `key = value` lines (read by bench/ and by people).
+int info_command(const std::string& case_path, const std::vector<std::string>& overrides) {
+  const CaseConfig c = load_case(case_path, overrides);
+  const System s(c.system_parameters());
+  const SystemParameters& p = s.parameters();
+  std::printf("case = %s\nbeads = %lld\nbead_mass = %.17g\nbead_inertia = %.17g\ndt = %.17g\nomega = %.17g\n",
+              case_path.c_str(), static_cast<long long>(c.resolved_bead_count()), p.bead_mass(), p.bead_inertia(),
+              p.dt, c.omega());
+  std::printf("drum_radius = %.17g\nlength_z = %.17g\nbead_diameter = %.17g\ndensity = %.17g\ng = %.17g\n",
+              p.drum_radius, p.length_z, p.bead_diameter, p.bead_density, c.g);
+  const auto pair = [](const char* name, const PairParameters& q, double m_eff) {
+    std::printf("%s.m_eff = %.17g\n%s.kn = %.17g\n%s.cn = %.17g\n%s.kt = %.17g\n%s.ct = %.17g\n%s.mu = %.17g\n", name,
+                m_eff, name, q.kn, name, q.cn, name, q.kt, name, q.ct, name, q.mu);
+  };
+  pair("bead_bead", s.bead_bead(), 0.5 * p.bead_mass());
+  pair("bead_wall", s.bead_wall(), p.bead_mass());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,6 +125,12 @@ int main(int argc, char** argv) {
   contact->add_flag("--no-clip", no_clip, "Let the normal force pull (the pure linear law)");
   contact->add_option("--model", model, "Tangential parameters: paper or yade")->check(CLI::IsMember({"paper", "yade"}));
 
+  std::string info_case;
+  std::vector<std::string> info_overrides;
+  CLI::App* info = app.add_subcommand("info", "Print a case's derived quantities: bead count, mass, pair parameters");
+  info->add_option("case", info_case, "Case file (TOML)")->required();
+  info->add_option("--set", info_overrides, "Override a case key: section.key=value");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -127,6 +152,8 @@ int main(int argc, char** argv) {
         report(dir, run_case(c, o));
         previous = dir;
       }
+    } else if (*info) {
+      return info_command(info_case, info_overrides);
     } else if (*contact) {
       return contact_command(contact_case, pair, setup, dt, no_clip, model);
     }
