@@ -86,12 +86,20 @@ void NeighbourList::build(const VecArray& p) {
     }
   };
 
-  // Two passes (count, fill), each parallel over i and independent of the thread count.
+  // One search pass into fixed-size slots per particle (a sphere has few neighbours within
+  // 1 + skin diameters), a second only for particles that overflow; parallel over i and
+  // independent of the thread count.
+  constexpr std::uint32_t slots = 24;
+  candidates_.resize(n * slots);
   std::vector<std::uint32_t> start(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
-    for_neighbours(i, [&](std::uint32_t) { ++count; });
+    std::uint32_t* slot = candidates_.data() + i * slots;
+    for_neighbours(i, [&](std::uint32_t j) {
+      if (count < slots) slot[count] = j;
+      ++count;
+    });
     start[i + 1] = count;
   }
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
@@ -99,8 +107,13 @@ void NeighbourList::build(const VecArray& p) {
   std::vector<Vec3> springs(start[n]);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t k = start[i];
-    for_neighbours(i, [&](std::uint32_t j) { partner[k++] = j; });
+    const std::uint32_t count = start[i + 1] - start[i];
+    if (count <= slots) {
+      std::copy_n(candidates_.data() + i * slots, count, partner.begin() + start[i]);
+    } else {
+      std::uint32_t k = start[i];
+      for_neighbours(i, [&](std::uint32_t j) { partner[k++] = j; });
+    }
     std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
     // Carry the contact history over from the previous list (both lists are sorted by j).
     if (start_.size() == n + 1) {
@@ -116,7 +129,7 @@ void NeighbourList::build(const VecArray& p) {
   springs_ = std::move(springs);
   ref_ = p;
   ++rebuilds_;
-  build_incidence();
+  build_second_member_lists();
 }
 
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,
@@ -128,25 +141,18 @@ void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start
   start_ = std::move(start);
   pair_j_ = std::move(partner);
   springs_ = std::move(springs);
-  build_incidence();
+  build_second_member_lists();
 }
 
-void NeighbourList::build_incidence() {
+void NeighbourList::build_second_member_lists() {
   const std::size_t n = start_.size() - 1;
-  inc_start_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    inc_start_[i + 1] += start_[i + 1] - start_[i];
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) ++inc_start_[pair_j_[k] + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) inc_start_[i + 1] += inc_start_[i];
-  inc_.resize(inc_start_[n]);
-  std::vector<std::uint32_t> fill(inc_start_.begin(), inc_start_.end() - 1);
-  // Ascending pair index, so each particle's sum runs in a fixed order.
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      inc_[fill[i]++] = static_cast<std::int64_t>(k);
-      inc_[fill[pair_j_[k]]++] = -static_cast<std::int64_t>(k) - 1;
-    }
+  second_start_.assign(n + 1, 0);
+  for (const std::uint32_t j : pair_j_) ++second_start_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) second_start_[i + 1] += second_start_[i];
+  second_pairs_.resize(pair_j_.size());
+  fill_.assign(second_start_.begin(), second_start_.end() - 1);
+  // Ascending pair index within each particle's range.
+  for (std::uint32_t k = 0; k < pair_j_.size(); ++k) second_pairs_[fill_[pair_j_[k]]++] = k;
 }
 
 }  // namespace rheodrum

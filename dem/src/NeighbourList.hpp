@@ -16,6 +16,8 @@ class NeighbourList {
 
   // True when some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const VecArray& position) const;
+  // The same test for a largest squared displacement the caller has already found.
+  bool exceeds_half_skin(double max_d2) const { return ref_.size() == 0 || max_d2 > 0.25 * skin_ * skin_; }
   // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
   void build(const VecArray& position);
 
@@ -28,10 +30,12 @@ class NeighbourList {
   std::vector<Vec3>& springs() { return springs_; }
   const std::vector<Vec3>& springs() const { return springs_; }
 
-  // Every pair touching particle p: incidence_start()[p] .. [p+1]; entries are pair indices,
-  // negated-and-offset (-(k+1)) where p is the second member.
-  const std::vector<std::uint32_t>& incidence_start() const { return inc_start_; }
-  const std::vector<std::int64_t>& incidence() const { return inc_; }
+  // Pairs in which particle p is the second member: second_start()[p] .. [p+1] index into
+  // second_pairs(), which holds pair indices in ascending order (its first-member pairs are
+  // the contiguous range start()[p] .. start()[p+1]). Gathering through these two ranges sums
+  // each particle's forces in a fixed order, with no atomics and no branches.
+  const std::vector<std::uint32_t>& second_start() const { return second_start_; }
+  const std::vector<std::uint32_t>& second_pairs() const { return second_pairs_; }
 
   // Checkpoint support: the exact list state, so a resumed run continues bit for bit.
   const VecArray& reference_positions() const { return ref_; }
@@ -46,17 +50,16 @@ class NeighbourList {
   }
 
  private:
-  void build_incidence();
+  void build_second_member_lists();
 
   double cutoff_, skin_, lz_;
   std::size_t rebuilds_ = 0;
   VecArray ref_;
   std::vector<std::uint32_t> start_, pair_j_;
   std::vector<Vec3> springs_;
-  std::vector<std::uint32_t> inc_start_;
-  std::vector<std::int64_t> inc_;
-  // Cell list scratch, kept to avoid allocation on each rebuild.
-  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_;
+  std::vector<std::uint32_t> second_start_, second_pairs_;
+  // Scratch, kept to avoid allocation on each rebuild.
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
 };
 
 }  // namespace rheodrum

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace rheodrum {
 
@@ -31,10 +32,10 @@ System::System(const SystemParameters& p)
 void System::initialise(bool rebuild_list) {
   wall_springs_.resize(pd_.size());
   if (rebuild_list || nl_.needs_rebuild(pd_.position)) nl_.build(pd_.position);
-  compute_forces();
+  compute_forces(false);
 }
 
-void System::compute_forces() {
+void System::compute_forces(bool kick) {
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
   Offence worst = compute_pair_forces(pd_, nl_, bb_, a, limit, pair_buf_);
@@ -46,29 +47,40 @@ void System::compute_forces() {
     wall_buf_.touching.assign(pd_.size(), 0);
   }
   if (worst.any()) report_blow_up(worst, "overlap");
+  gather(kick);
+}
 
-  // Gather per particle in a fixed order.
-  const double m = p_.bead_mass();
-  const Vec3 weight = m * p_.gravity;
-  const auto& inc_start = nl_.incidence_start();
-  const auto& inc = nl_.incidence();
+void System::gather(bool kick) {
+  // Per particle, in a fixed order: weight, wall, pairs as first member, pairs as second.
+  const double a = p_.bead_radius();
+  const Vec3 weight = p_.bead_mass() * p_.gravity;
+  const double half_dt_m = 0.5 * p_.dt / p_.bead_mass();
+  const double half_dt_I = 0.5 * p_.dt / p_.bead_inertia();
+  const auto& start = nl_.start();
+  const auto& second_start = nl_.second_start();
+  const auto& second = nl_.second_pairs();
+  const Vec3* pf = pair_buf_.force.data();
+  const Vec3* pt = pair_buf_.n_cross_ft.data();
   const std::size_t n = pd_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = weight + wall_buf_.force[i];
     Vec3 nft{};
-    for (std::uint32_t e = inc_start[i]; e < inc_start[i + 1]; ++e) {
-      const std::int64_t k = inc[e];
-      if (k >= 0) {
-        f += pair_buf_.force[static_cast<std::size_t>(k)];
-        nft += pair_buf_.n_cross_ft[static_cast<std::size_t>(k)];
-      } else {
-        f -= pair_buf_.force[static_cast<std::size_t>(-k - 1)];
-        nft += pair_buf_.n_cross_ft[static_cast<std::size_t>(-k - 1)];
-      }
+    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      f += pf[k];
+      nft += pt[k];
     }
+    for (std::uint32_t e = second_start[i]; e < second_start[i + 1]; ++e) {
+      f -= pf[second[e]];
+      nft += pt[second[e]];
+    }
+    const Vec3 t = wall_buf_.torque[i] - a * nft;
     pd_.force.set(i, f);
-    pd_.torque.set(i, wall_buf_.torque[i] - a * nft);
+    pd_.torque.set(i, t);
+    if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
+      pd_.velocity.set(i, pd_.velocity.get(i) + half_dt_m * f);
+      pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
+    }
   }
 }
 
@@ -81,10 +93,15 @@ void System::step() {
   auto& w = pd_.angular_velocity;
   const auto& f = pd_.force;
   const auto& t = pd_.torque;
+  const VecArray& ref = nl_.reference_positions();
   const std::size_t n = pd_.size();
+  if (ref.size() != n) throw std::logic_error("System::step before System::initialise");
 
-  // First half kick and drift.
-#pragma omp parallel for schedule(static)
+  // First half kick and drift; on the way, the largest displacement since the list was built
+  // and whether anything became non-finite (caught before it reaches the neighbour list).
+  double max_d2 = 0;
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite)
   for (std::size_t i = 0; i < n; ++i) {
     v.x[i] += half_dt_m * f.x[i];
     v.y[i] += half_dt_m * f.y[i];
@@ -98,31 +115,23 @@ void System::step() {
     if (z >= lz) z -= lz;
     else if (z < 0) z += lz;
     x.z[i] = z;
+    const double dx = x.x[i] - ref.x[i], dy = x.y[i] - ref.y[i], dz = nl_.min_image_z(z - ref.z[i]);
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    max_d2 = std::max(max_d2, d2);
+    finite = finite && std::isfinite(d2 + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]);
   }
-  // Non-finite values are caught here, before they reach the neighbour list.
-  Offence bad;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(x.x[i] + x.y[i] + x.z[i] + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i])) {
-      bad.consider(std::numeric_limits<double>::infinity(), static_cast<std::int64_t>(i), -2);
-      break;
-    }
-  if (bad.any()) report_blow_up(bad, "non-finite");
+  if (!finite) {
+    Offence bad;
+    for (std::size_t i = 0; i < n && !bad.any(); ++i)
+      if (!std::isfinite(x.x[i] + x.y[i] + x.z[i] + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]))
+        bad.consider(std::numeric_limits<double>::infinity(), static_cast<std::int64_t>(i), -2);
+    report_blow_up(bad, "non-finite");
+  }
 
-  if (nl_.needs_rebuild(x)) nl_.build(x);
+  if (nl_.exceeds_half_skin(max_d2)) nl_.build(x);
   wall_angle_ += wall_.omega() * dt;
   ++step_;
-  compute_forces();
-
-  // Second half kick.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    v.x[i] += half_dt_m * f.x[i];
-    v.y[i] += half_dt_m * f.y[i];
-    v.z[i] += half_dt_m * f.z[i];
-    w.x[i] += half_dt_I * t.x[i];
-    w.y[i] += half_dt_I * t.y[i];
-    w.z[i] += half_dt_I * t.z[i];
-  }
+  compute_forces(true);
 }
 
 void System::report_blow_up(const Offence& o, const char* what) const {

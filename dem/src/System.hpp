@@ -76,7 +76,9 @@ class System {
   Energies energies() const;
 
  private:
-  void compute_forces();
+  // Forces and torques of the current state; with kick, also the second half kick.
+  void compute_forces(bool kick);
+  void gather(bool kick);
   [[noreturn]] void report_blow_up(const Offence& o, const char* what) const;
 
   SystemParameters p_;
