@@ -2,6 +2,9 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <cstdio>
 #include <iostream>
 
@@ -10,6 +13,7 @@
 #include "Checkpoint.hpp"
 #include "ContactExperiment.hpp"
 #include "Hdf5File.hpp"
+#include "Progress.hpp"
 #include "Run.hpp"
 
 using namespace rheodrum;
@@ -71,6 +75,50 @@ int contact_command(const std::string& case_path, const std::string& pair, const
   return 0;
 }
 
+// The last "N particle-steps/s" a run logged under dir (0 if none).
+double logged_rate(const std::string& dir) {
+  double rate = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(
+           dir, std::filesystem::directory_options::skip_permission_denied)) {
+    if (e.path().filename() != "log.txt") continue;
+    std::ifstream f(e.path());
+    for (std::string line; std::getline(f, line);) {
+      const auto at = line.find(" particle-steps/s");
+      const auto from = line.rfind(", ", at);
+      if (line.find("complete:") != std::string::npos && at != std::string::npos && from != std::string::npos)
+        rate = std::atof(line.c_str() + from + 2);
+    }
+  }
+  return rate;
+}
+
+// `dem sweep --dry-run`: what the sweep would run, and how long at a given speed.
+int sweep_plan(const std::string& case_path, const std::vector<std::string>& overrides, const std::string& out,
+               double rate) {
+  const CaseConfig base = load_case(case_path, overrides);
+  const auto n = static_cast<double>(base.resolved_bead_count());
+  double total = 0;
+  std::printf("%-10s %12s %12s %12s %16s\n", "speed", "settle", "spin-up", "sampling", "particle-steps");
+  bool first = true;
+  for (const double rpm : base.sweep_rpm) {
+    const auto settle = first ? std::llround(base.settle_time / base.dt) : 0LL;
+    const auto spin = std::llround(base.spinup_time / base.dt);
+    const auto sample = static_cast<long long>(base.snapshots * base.sample_interval);
+    const double ps = n * static_cast<double>(settle + spin + sample);
+    std::printf("%-10s %12lld %12lld %12lld %16.4g\n", rpm_dir(rpm).c_str(), settle, spin, sample, ps);
+    total += ps;
+    first = false;
+  }
+  std::printf("total: %.4g particle-steps (%lld beads)\n", total, static_cast<long long>(n));
+  if (rate <= 0 && std::filesystem::is_directory(out)) rate = logged_rate(out);
+  if (rate > 0)
+    std::printf("estimated wall time at %.3g particle-steps/s: %s (%.1f h)\n", rate,
+                format_duration(total / rate).c_str(), total / rate / 3600.0);
+  else
+    std::printf("no speed known: pass --rate R (particle-steps/s, e.g. from bench/dem-throughput)\n");
+  return 0;
+}
+
 // Derived quantities of a case, as `key = value` lines (read by bench/ and by people).
 int info_command(const std::string& case_path, const std::vector<std::string>& overrides) {
   const CaseConfig c = load_case(case_path, overrides);
@@ -109,6 +157,11 @@ int main(int argc, char** argv) {
   CLI::App* sweep = app.add_subcommand(
       "sweep", "Run every speed of sweep.rpm in order, each from the previous one's final state, in DIR/rpmNN");
   add_common(sweep, sweep_o);
+  bool dry_run = false;
+  double rate = 0;
+  sweep->add_flag("--dry-run", dry_run, "Print the plan (steps, particle-steps) and a wall-time estimate; run nothing");
+  sweep->add_option("--rate", rate, "Particle-steps/s for the estimate (e.g. from bench/dem-throughput); "
+                                    "default: the last rate logged in DIR, if any")->check(CLI::PositiveNumber);
 
   std::string contact_case = RHEODRUM_DEFAULT_CASE, pair = "bead-bead", model;
   CollisionSetup setup;
@@ -138,6 +191,8 @@ int main(int argc, char** argv) {
       const CaseConfig c = load_case(run_o.case_path, run_o.overrides);
       RunOptions o{run_o.out_dir, run_o.threads, run_o.resume, init_from, stop_at, run_o.quiet};
       report(run_o.out_dir, run_case(c, o));
+    } else if (*sweep && dry_run) {
+      return sweep_plan(sweep_o.case_path, sweep_o.overrides, sweep_o.out_dir, rate);
     } else if (*sweep) {
       const CaseConfig base = load_case(sweep_o.case_path, sweep_o.overrides);
       std::string previous;
