@@ -10,9 +10,12 @@ add_library(rheodrum_dem STATIC
   src/SnapshotWriter.cpp
   src/System.cpp
   src/ContactExperiment.cpp
+  src/FieldsWriter.cpp
+  src/Homogeniser.cpp
+  src/SnapshotReader.cpp
 )
 target_include_directories(rheodrum_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rheodrum_dem PUBLIC OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES}
+target_link_libraries(rheodrum_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES}
                                    PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(rheodrum_dem PUBLIC RHEODRUM_VERSION="${PROJECT_VERSION}"
   RHEODRUM_DEFAULT_CASE="${PROJECT_SOURCE_DIR}/cases/drum14rpm/dem.toml")

@@ -43,25 +43,41 @@ void Hdf5File::create_group(const std::string& name) {
                H5Gclose);
 }
 
-void Hdf5File::write_raw(const std::string& name, hid_t type, const void* data, std::size_t rows, std::size_t cols) {
-  const hsize_t dims[2] = {rows, cols};
-  Hdf5Handle space(checked(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), path_ + ": dataspace"), H5Sclose);
+void Hdf5File::write_raw(const std::string& name, hid_t type, const void* data, const std::vector<hsize_t>& dims) {
+  hsize_t total = 1;
+  for (const hsize_t d : dims) total *= d;
+  Hdf5Handle space(checked(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), path_ + ": dataspace"),
+                   H5Sclose);
   Hdf5Handle dcpl(checked(H5Pcreate(H5P_DATASET_CREATE), path_ + ": property list"), H5Pclose);
   check(H5Pset_obj_track_times(dcpl.get(), false), path_ + ": property list");
   Hdf5Handle set(checked(H5Dcreate2(file_.get(), name.c_str(), type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                          path_ + ": cannot create dataset " + name),
                  H5Dclose);
-  if (rows * cols > 0) check(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_ + ": cannot write " + name);
+  if (total > 0) check(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_ + ": cannot write " + name);
+}
+
+namespace {
+std::vector<hsize_t> shape(std::size_t rows, std::size_t cols) {
+  return cols == 1 ? std::vector<hsize_t>{rows} : std::vector<hsize_t>{rows, cols};
+}
+}  // namespace
+
+void Hdf5File::write(const std::string& name, const std::vector<double>& d, const std::vector<std::size_t>& dims) {
+  std::vector<hsize_t> h(dims.begin(), dims.end());
+  std::size_t total = 1;
+  for (const auto n : dims) total *= n;
+  if (d.size() != total) throw Hdf5Error(path_ + ": " + name + ": data size does not match its shape");
+  write_raw(name, H5T_NATIVE_DOUBLE, d.data(), h);
 }
 
 void Hdf5File::write(const std::string& name, const std::vector<double>& d, std::size_t rows, std::size_t cols) {
   if (d.size() != rows * cols) throw Hdf5Error(path_ + ": " + name + ": data size does not match its shape");
-  write_raw(name, H5T_NATIVE_DOUBLE, d.data(), rows, cols);
+  write_raw(name, H5T_NATIVE_DOUBLE, d.data(), shape(rows, cols));
 }
 
 void Hdf5File::write(const std::string& name, const std::vector<std::int64_t>& d, std::size_t rows, std::size_t cols) {
   if (d.size() != rows * cols) throw Hdf5Error(path_ + ": " + name + ": data size does not match its shape");
-  write_raw(name, H5T_NATIVE_INT64, d.data(), rows, cols);
+  write_raw(name, H5T_NATIVE_INT64, d.data(), shape(rows, cols));
 }
 
 Hdf5Handle Hdf5File::open_object(const std::string& object) const {
@@ -137,6 +153,19 @@ double Hdf5File::read_double_attribute(const std::string& object, const std::str
   double v = 0;
   check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v), path_ + ": cannot read attribute " + name);
   return v;
+}
+
+std::string Hdf5File::read_string_attribute(const std::string& object, const std::string& name) const {
+  Hdf5Handle o = open_object(object);
+  Hdf5Handle a(checked(H5Aopen(o.get(), name.c_str(), H5P_DEFAULT), path_ + ": no attribute " + name), H5Aclose);
+  Hdf5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  check(H5Tset_size(type.get(), H5T_VARIABLE), path_ + ": string type");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path_ + ": string type");
+  char* p = nullptr;
+  check(H5Aread(a.get(), type.get(), &p), path_ + ": cannot read attribute " + name);
+  std::string out = p ? p : "";
+  H5free_memory(p);
+  return out;
 }
 
 }  // namespace rheodrum

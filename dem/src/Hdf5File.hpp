@@ -48,6 +48,8 @@ class Hdf5File {
   // Row-major arrays of rows × cols (cols = 1: a 1-D dataset of rows).
   void write(const std::string& name, const std::vector<double>& data, std::size_t rows, std::size_t cols);
   void write(const std::string& name, const std::vector<std::int64_t>& data, std::size_t rows, std::size_t cols);
+  // Any shape (row-major), e.g. {ny, nx, 3, 3}.
+  void write(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& dims);
   void attribute(const std::string& object, const std::string& name, double value);
   void attribute(const std::string& object, const std::string& name, std::int64_t value);
   void attribute(const std::string& object, const std::string& name, const std::string& value);
@@ -56,6 +58,7 @@ class Hdf5File {
   std::vector<double> read_doubles(const std::string& name, std::size_t& rows, std::size_t& cols) const;
   std::vector<std::int64_t> read_int64(const std::string& name, std::size_t& rows, std::size_t& cols) const;
   double read_double_attribute(const std::string& object, const std::string& name) const;
+  std::string read_string_attribute(const std::string& object, const std::string& name) const;
   bool exists(const std::string& name) const;
 
   void close();
@@ -63,7 +66,7 @@ class Hdf5File {
 
  private:
   Hdf5File(Hdf5Handle h, std::string path) : file_(std::move(h)), path_(std::move(path)) {}
-  void write_raw(const std::string& name, hid_t type, const void* data, std::size_t rows, std::size_t cols);
+  void write_raw(const std::string& name, hid_t type, const void* data, const std::vector<hsize_t>& dims);
   Hdf5Handle open_object(const std::string& object) const;
 
   Hdf5Handle file_;

@@ -1,6 +1,7 @@
 // The `dem` command: run a drum case, sweep its speeds, or measure one collision.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +13,9 @@
 #include "CaseConfig.hpp"
 #include "Checkpoint.hpp"
 #include "ContactExperiment.hpp"
+#include "FieldsWriter.hpp"
 #include "Hdf5File.hpp"
+#include "Homogeniser.hpp"
 #include "Progress.hpp"
 #include "Run.hpp"
 
@@ -184,6 +187,22 @@ int main(int argc, char** argv) {
   info->add_option("case", info_case, "Case file (TOML)")->required();
   info->add_option("--set", info_overrides, "Override a case key: section.key=value");
 
+  std::vector<std::string> hom_runs;
+  std::string hom_out = "dem.h5", hom_kernel = "box", hom_protocol = "stream", hom_regression = "per-component";
+  HomogeniserOptions hom;
+  CLI::App* homog = app.add_subcommand("homogenise", "Snapshots of runs -> continuum fields on bins (dem.h5, SPEC 3)");
+  homog->add_option("runs", hom_runs, "Run directories (each: one speed)")->required();
+  homog->add_option("-o,--out", hom_out, "Output file")->capture_default_str();
+  homog->add_option("--bin", hom.bin_size, "Bin size in bead diameters")->capture_default_str();
+  homog->add_option("--kernel", hom_kernel, "Averaging kernel")->check(CLI::IsMember({"box", "lucy", "gauss"}))
+      ->capture_default_str();
+  homog->add_option("--protocol", hom_protocol, "stream: pool all snapshots; groups: the reference study's groups")
+      ->check(CLI::IsMember({"stream", "groups"}))->capture_default_str();
+  homog->add_option("--group-size", hom.group_size, "Snapshots per group (groups protocol)")->capture_default_str();
+  homog->add_option("--regression", hom_regression, "Velocity-gradient regression")
+      ->check(CLI::IsMember({"per-component", "least-squares"}))->capture_default_str();
+  homog->add_option("--min-beads", hom.min_beads, "Beads per snapshot below which a bin is flagged")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -207,6 +226,26 @@ int main(int argc, char** argv) {
         report(dir, run_case(c, o));
         previous = dir;
       }
+    } else if (*homog) {
+      hom.kernel = kernel_shape(hom_kernel);
+      hom.protocol = hom_protocol == "stream" ? TimeProtocol::Stream : TimeProtocol::Groups;
+      hom.regression = hom_regression == "per-component" ? Regression::PerComponent : Regression::LeastSquares;
+      if (!(hom.bin_size > 0)) throw ConfigError("--bin = " + std::to_string(hom.bin_size) + " must be > 0 (bead diameters)");
+      std::vector<HomogenisedRun> runs;
+      for (const auto& dir : hom_runs) {
+        const auto t0 = std::chrono::steady_clock::now();
+        runs.push_back(homogenise(run_snapshots(dir), hom, dir));
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const auto& r = runs.back();
+        std::fprintf(stderr, "homogenise: %s: %lld snapshots, %lld contacts in %.2f s (%.3g contacts/s)\n", dir.c_str(),
+                     static_cast<long long>(r.snapshots), static_cast<long long>(r.contacts), secs,
+                     static_cast<double>(r.contacts) / secs);
+        if (runs.size() > 1 && !(r.geometry == runs.front().geometry))
+          throw std::invalid_argument(dir + ": is another drum than " + runs.front().source +
+                                      "; one dem.h5 holds runs of one drum");
+      }
+      write_fields(hom_out, runs, hom);
+      std::printf("%s: %zu run(s) written\n", hom_out.c_str(), runs.size());
     } else if (*info) {
       return info_command(info_case, info_overrides);
     } else if (*contact) {

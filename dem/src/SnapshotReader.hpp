@@ -1,0 +1,28 @@
+#pragma once
+// Reads a snapshot (or final.h5) written by SnapshotWriter. Errors name the file.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rheodrum {
+
+struct SnapshotData {
+  std::string path;
+  double time = 0, rpm = 0, omega = 0;
+  double bead_diameter = 0, bead_density = 0, drum_radius = 0, length_z = 0, gravity = 0;
+  std::string case_text;
+  std::vector<double> position, velocity;  // N × 3, row-major
+  std::vector<std::int64_t> id;            // N: bead id of each row
+  std::vector<std::int64_t> pair;          // M × 2 (j = -1: wall)
+  std::vector<double> force, branch;       // M × 3
+  std::size_t particles() const { return position.size() / 3; }
+  std::size_t contacts() const { return pair.size() / 2; }
+};
+
+// `with_contacts`: also read the contact network (an error if the snapshot has none).
+SnapshotData read_snapshot(const std::string& path, bool with_contacts = true);
+
+// The snapshots of a run directory, in order (snapshots/snapshot_*.h5); an error if none.
+std::vector<std::string> run_snapshots(const std::string& run_dir);
+
+}  // namespace rheodrum
