@@ -238,6 +238,12 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
   c.snapshots = r.integer("run.snapshots", 0);
   c.checkpoint_interval = r.integer("run.checkpoint_interval", 1, 100000);
   c.write_contacts = r.boolean("output.contacts", true);
+  c.write_snapshots = r.boolean("output.snapshots", true);
+  c.homogenise_in_situ = r.boolean("homogenise.in_situ", false);
+  c.homogenise_bin = r.number("homogenise.bin", positive, 2.5);
+  c.homogenise_kernel = r.choice("homogenise.kernel", {"box", "lucy", "gauss"}, "box");
+  c.homogenise_regression = r.choice("homogenise.regression", {"per-component", "least-squares"}, "per-component");
+  c.homogenise_min_beads = r.number("homogenise.min_beads", non_negative, 10.0);
   c.sweep_rpm = r.numbers("sweep.rpm", non_negative, {c.rpm});
   r.reject_unknown();
 

@@ -49,6 +49,12 @@ struct CaseConfig {
   std::int64_t checkpoint_interval = 0;  // steps
   // [output]
   bool write_contacts = true;
+  bool write_snapshots = true;  // false: only in-situ fields and the final state
+  // [homogenise]: in-situ homogenisation by `dem run` into DIR/dem.h5 (stream protocol)
+  bool homogenise_in_situ = false;
+  double homogenise_bin = 2.5;  // bead diameters
+  std::string homogenise_kernel = "box", homogenise_regression = "per-component";
+  double homogenise_min_beads = 10;
   // [sweep]
   std::vector<double> sweep_rpm;
 

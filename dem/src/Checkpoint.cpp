@@ -13,7 +13,7 @@ namespace rheodrum {
 
 namespace {
 constexpr char magic[8] = {'R', 'H', 'D', 'M', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2;
 
 class Out {
  public:
@@ -101,7 +101,8 @@ std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h) {
   return h;
 }
 
-void write_checkpoint(const std::string& path, const System& s, std::uint64_t fingerprint) {
+void write_checkpoint(const std::string& path, const System& s, std::uint64_t fingerprint,
+                      const std::vector<char>& extra) {
   const ParticleData& pd = s.particles();
   const NeighbourList& nl = s.neighbours();
   const SystemParameters& p = s.parameters();
@@ -126,6 +127,7 @@ void write_checkpoint(const std::string& path, const System& s, std::uint64_t fi
   o.vec(nl.partner());
   o.vec(flatten(nl.springs()));
   o.vec(flatten(s.wall_springs()));
+  o.vec(extra);
   o.pod(fnv1a(o.buf.data(), o.buf.size()));
 
   const std::string tmp = path + ".tmp";
@@ -183,6 +185,7 @@ CheckpointHeader read_checkpoint(const std::string& path, System& s) {
   auto partner = in.vec<std::uint32_t>();
   auto springs = to_vec3(in.vec<double>());
   auto wall = to_vec3(in.vec<double>());
+  h.extra = in.vec<char>();
   if (start.size() != n + 1 || springs.size() != partner.size() || wall.size() != n || ref.size() != n ||
       start.back() != partner.size())
     in.fail("neighbour list of the wrong shape");

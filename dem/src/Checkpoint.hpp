@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "System.hpp"
 
@@ -17,10 +18,13 @@ class CheckpointError : public std::runtime_error {
 
 std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 1469598103934665603ULL);
 
-// `fingerprint` identifies the case (resume refuses a checkpoint of another case).
-void write_checkpoint(const std::string& path, const System& s, std::uint64_t fingerprint);
+// `fingerprint` identifies the case (resume refuses a checkpoint of another case). `extra`:
+// further state saved atomically with the engine's (the in-situ homogeniser's sums).
+void write_checkpoint(const std::string& path, const System& s, std::uint64_t fingerprint,
+                      const std::vector<char>& extra = {});
 
 struct CheckpointHeader {
+  std::vector<char> extra;
   std::uint64_t fingerprint = 0;
   std::int64_t particles = 0, step = 0;
   double bead_diameter = 0, drum_radius = 0, length_z = 0;

@@ -128,11 +128,12 @@ std::vector<T> read_dataset(hid_t file, const std::string& path, const std::stri
   Hdf5Handle set(checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), path + ": no dataset " + name), H5Dclose);
   Hdf5Handle space(H5Dget_space(set.get()), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank < 1 || rank > 2) throw Hdf5Error(path + ": " + name + " is not a 1-D or 2-D dataset");
-  hsize_t dims[2] = {0, 1};
+  if (rank < 1 || rank > 8) throw Hdf5Error(path + ": " + name + " has an unexpected rank");
+  hsize_t dims[8] = {0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  rows = dims[0];
-  cols = rank == 2 ? dims[1] : 1;
+  rows = dims[0];  // higher ranks read flat: cols = product of the other extents
+  cols = 1;
+  for (int k = 1; k < rank; ++k) cols *= dims[k];
   std::vector<T> out(rows * cols);
   if (!out.empty()) check(H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), path + ": cannot read " + name);
   return out;

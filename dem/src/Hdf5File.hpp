@@ -54,7 +54,7 @@ class Hdf5File {
   void attribute(const std::string& object, const std::string& name, std::int64_t value);
   void attribute(const std::string& object, const std::string& name, const std::string& value);
 
-  // Reading: the dataset's shape (rows, cols) and its data.
+  // Reading: the dataset's shape (rows, cols: the product of the other extents) and its data.
   std::vector<double> read_doubles(const std::string& name, std::size_t& rows, std::size_t& cols) const;
   std::vector<std::int64_t> read_int64(const std::string& name, std::size_t& rows, std::size_t& cols) const;
   double read_double_attribute(const std::string& object, const std::string& name) const;

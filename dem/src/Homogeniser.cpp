@@ -3,10 +3,12 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "CaseConfig.hpp"
 #include "PrincipalAxes.hpp"
 
 namespace rheodrum {
@@ -102,6 +104,22 @@ void BinAccumulator::add(const SnapshotData& s) {
   }
   ++snapshots_;
   contacts_ += static_cast<std::int64_t>(nc);
+}
+
+std::vector<char> BinAccumulator::serialise() const {
+  std::vector<char> out(2 * sizeof(std::int64_t) + sums_.size() * sizeof(Sums));
+  std::memcpy(out.data(), &snapshots_, sizeof snapshots_);
+  std::memcpy(out.data() + sizeof snapshots_, &contacts_, sizeof contacts_);
+  std::memcpy(out.data() + 2 * sizeof(std::int64_t), sums_.data(), sums_.size() * sizeof(Sums));
+  return out;
+}
+
+void BinAccumulator::restore(const std::vector<char>& in) {
+  if (in.size() != 2 * sizeof(std::int64_t) + sums_.size() * sizeof(Sums))
+    throw std::invalid_argument("the checkpoint's homogeniser state does not match the case's bins");
+  std::memcpy(&snapshots_, in.data(), sizeof snapshots_);
+  std::memcpy(&contacts_, in.data() + sizeof snapshots_, sizeof contacts_);
+  std::memcpy(sums_.data(), in.data() + 2 * sizeof(std::int64_t), sums_.size() * sizeof(Sums));
 }
 
 PrimaryFields BinAccumulator::primaries() const {
@@ -282,6 +300,15 @@ FieldSet derive(const PrimaryFields& p, const Bins& bins, const DrumGeometry& g,
   for (std::size_t b = 0; b < nb; ++b)
     valid.data[b] = (static_cast<int>(flags.data[b]) & (FewBeads | Edge | NoPressure)) ? 0.0 : 1.0;
   return fs;
+}
+
+HomogeniserOptions homogeniser_options(const CaseConfig& c) {
+  HomogeniserOptions o;
+  o.bin_size = c.homogenise_bin;
+  o.kernel = kernel_shape(c.homogenise_kernel);
+  o.regression = c.homogenise_regression == "least-squares" ? Regression::LeastSquares : Regression::PerComponent;
+  o.min_beads = c.homogenise_min_beads;
+  return o;
 }
 
 HomogenisedRun homogenise(const std::vector<std::string>& files, const HomogeniserOptions& o,

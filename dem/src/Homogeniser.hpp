@@ -47,6 +47,9 @@ class BinAccumulator {
   std::int64_t contacts_processed() const { return contacts_; }
   PrimaryFields primaries() const;
   const Bins& bins() const { return bins_; }
+  // The sums as bytes, to be checkpointed with the run that accumulates them in situ.
+  std::vector<char> serialise() const;
+  void restore(const std::vector<char>& bytes);  // throws std::invalid_argument on a mismatch
 
  private:
   struct Sums {
@@ -81,6 +84,10 @@ struct HomogenisedRun {
   std::int64_t snapshots = 0, groups = 0, contacts = 0;
   FieldSet fields;
 };
+
+// Options of the in-situ homogeniser from a case's [homogenise] section.
+struct CaseConfig;
+HomogeniserOptions homogeniser_options(const CaseConfig& c);
 
 // Homogenise the given snapshot files of one run with the chosen protocol.
 HomogenisedRun homogenise(const std::vector<std::string>& snapshot_files, const HomogeniserOptions& o,

@@ -10,6 +10,9 @@
 #include <memory>
 
 #include "Checkpoint.hpp"
+#include "FieldsWriter.hpp"
+#include "Homogeniser.hpp"
+#include "SnapshotReader.hpp"
 #include "LatticeFill.hpp"
 #include "Progress.hpp"
 #include "SnapshotWriter.hpp"
@@ -98,11 +101,17 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
 
   System s(sp);
   const std::int64_t n_beads = c.resolved_bead_count();
+  const HomogeniserOptions hom = homogeniser_options(c);
+  std::unique_ptr<BinAccumulator> fields;  // in-situ homogenisation, when asked
+  if (c.homogenise_in_situ)
+    fields = std::make_unique<BinAccumulator>(
+        DrumGeometry{sp.bead_diameter, sp.bead_density, sp.drum_radius, sp.length_z}, hom);
   if (o.resume) {
     const CheckpointHeader h = read_checkpoint(o.out_dir + "/" + checkpoint_file, s);
     if (h.fingerprint != fingerprint)
       throw RunError(o.out_dir + "/" + checkpoint_file +
                      ": belongs to a different case, overrides or starting state; resume with the same ones");
+    if (fields) fields->restore(h.extra);
   } else if (!init_ckpt.empty()) {
     const CheckpointHeader h = read_checkpoint(init_ckpt, s);
     if (h.particles != n_beads)
@@ -139,7 +148,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   const std::int64_t first = s.step_count();
 
   const auto checkpoint = [&] {
-    write_checkpoint(o.out_dir + "/" + checkpoint_file, s, fingerprint);
+    write_checkpoint(o.out_dir + "/" + checkpoint_file, s, fingerprint, fields ? fields->serialise() : std::vector<char>{});
     const Energies e = s.energies();
     std::fprintf(log.f, "  step %lld t = %.6g s: checkpoint; kinetic %.6g J (rotational %.6g J), contacts %zu\n",
                  static_cast<long long>(s.step_count()), s.time(), e.kinetic_translational + e.kinetic_rotational,
@@ -154,8 +163,11 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
       const std::int64_t k = s.step_count();
       if (k > ph.sampling_start() && (k - ph.sampling_start()) % c.sample_interval == 0) {
         const std::int64_t index = (k - ph.sampling_start()) / c.sample_interval;
-        writer.write(s, SnapshotWriter::snapshot_name(index), index);
-        writer.write_xdmf(index, n, t0, dt_sample);
+        if (c.write_snapshots) {
+          writer.write(s, SnapshotWriter::snapshot_name(index), index);
+          writer.write_xdmf(index, n, t0, dt_sample);
+        }
+        if (fields) fields->add(capture_snapshot(s, c.rpm));
       }
       if (k % c.checkpoint_interval == 0 && k < ph.total()) checkpoint();
       progress.update(k, s.time(), ph.name(k - 1));
@@ -171,6 +183,19 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   // The final state: a checkpoint (for --resume and for the next speed of a sweep), then
   // final.h5, whose presence says the run is complete.
   checkpoint();
+  if (fields && fields->snapshots() > 0) {
+    HomogenisedRun r;
+    r.geometry = DrumGeometry{sp.bead_diameter, sp.bead_density, sp.drum_radius, sp.length_z};
+    r.rpm = c.rpm;
+    r.omega = c.omega();
+    r.case_text = c.source;
+    r.source = o.out_dir + " (in situ)";
+    r.snapshots = fields->snapshots();
+    r.groups = 1;
+    r.contacts = fields->contacts_processed();
+    r.fields = derive(fields->primaries(), fields->bins(), r.geometry, hom);
+    write_fields(o.out_dir + "/dem.h5", {r}, hom);
+  }
   writer.write(s, final_file, c.snapshots);
   progress.finish(s.step_count(), s.time());
   const double rate = progress.rate(s.step_count());

@@ -22,6 +22,10 @@ struct SnapshotData {
 // `with_contacts`: also read the contact network (an error if the snapshot has none).
 SnapshotData read_snapshot(const std::string& path, bool with_contacts = true);
 
+// The same data taken from a running system (for in-situ homogenisation).
+class System;
+SnapshotData capture_snapshot(const System& s, double rpm);
+
 // The snapshots of a run directory, in order (snapshots/snapshot_*.h5); an error if none.
 std::vector<std::string> run_snapshots(const std::string& run_dir);
 

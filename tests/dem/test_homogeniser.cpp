@@ -9,6 +9,7 @@
 
 #include "Bins.hpp"
 #include "FieldsWriter.hpp"
+#include "Hdf5File.hpp"
 #include "Homogeniser.hpp"
 #include "LatticeFill.hpp"
 #include "PrincipalAxes.hpp"
@@ -247,7 +248,9 @@ TEST(Homogeniser, StaticPileIsHydrostatic) {
   for (std::size_t k = 0; k < rows.size(); ++k) {
     std::printf("row %zu from the surface: p %.1f Pa, weight above %.1f Pa (ratio %.3f), -sigma_yy ratio %.3f\n", k, rows[k].p,
                 rows[k].load, rows[k].p / rows[k].load, rows[k].syy / rows[k].load);
-    if (k >= 3 && k + 2 < rows.size()) EXPECT_NEAR(rows[k].syy, rows[k].load, 0.04 * rows[k].load) << k;
+    if (k >= 3 && k + 2 < rows.size()) {
+      EXPECT_NEAR(rows[k].syy, rows[k].load, 0.04 * rows[k].load) << k;
+    }
   }
 }
 
@@ -268,7 +271,9 @@ TEST(Homogeniser, StreamAndGroupsAgreeOnTenSnapshots) {
     const auto& other = b.fields.at(name).data;
     ASSERT_EQ(field.data.size(), other.size());
     for (std::size_t k = 0; k < other.size(); ++k)
-      if (!(std::isnan(field.data[k]) && std::isnan(other[k]))) ASSERT_EQ(field.data[k], other[k]) << name << k;
+      if (!(std::isnan(field.data[k]) && std::isnan(other[k]))) {
+        ASSERT_EQ(field.data[k], other[k]) << name << k;
+      }
   }
   groups.group_size = 5;
   const HomogenisedRun c = homogenise(run_snapshots(dir), groups, dir);
@@ -309,4 +314,30 @@ TEST(HomogeniserCommand, BadInput) {
   EXPECT_NE(trunc.output.find(snap), std::string::npos) << trunc.output;
   fs::remove(snap);
   EXPECT_THROW(read_snapshot(snap), std::exception);
+}
+
+// In situ: `dem run` accumulating as it goes gives the very fields of homogenising its snapshot
+// files afterwards, and a run stopped and resumed gives the same dem.h5 as an uninterrupted one.
+TEST(Homogeniser, InSituEqualsPostProcessingAndSurvivesResume) {
+  const std::string base = test::scratch_dir("hom-insitu");
+  const std::string args = "run " + test::quick_case_path() + " --quiet --threads 1" +
+                           test::tiny_set_flags({"homogenise.in_situ=true", "run.snapshots=6", "run.sample_interval=100"});
+  ASSERT_EQ(test::run_dem(args + " --out " + base + "/whole").exit_code, 0);
+  ASSERT_EQ(test::run_dem(args + " --out " + base + "/split --stop-at 2400").exit_code, 0);
+  ASSERT_EQ(test::run_dem(args + " --out " + base + "/split --resume").exit_code, 0);
+  const auto post = test::run_dem("homogenise " + base + "/whole -o " + base + "/post.h5");
+  ASSERT_EQ(post.exit_code, 0) << post.output;
+  for (const char* name : {"rho", "v", "sigma_c", "sigma_k", "L", "mu", "I", "flags"}) {
+    const auto read = [&](const std::string& file) {
+      std::size_t r = 0, c = 0;
+      return Hdf5File::open_read(file).read_doubles(std::string("/rpm30/") + name, r, c);
+    };
+    const auto in_situ = read(base + "/whole/dem.h5"), after = read(base + "/post.h5"), resumed = read(base + "/split/dem.h5");
+    ASSERT_EQ(in_situ.size(), after.size());
+    for (std::size_t k = 0; k < after.size(); ++k) {
+      if (std::isnan(after[k])) continue;
+      ASSERT_EQ(in_situ[k], after[k]) << name << k;
+      ASSERT_EQ(resumed[k], after[k]) << name << k;
+    }
+  }
 }
