@@ -19,14 +19,17 @@ class Out {
  public:
   template <class T>
   void pod(const T& v) {
-    const auto* p = reinterpret_cast<const char*>(&v);
-    buf.insert(buf.end(), p, p + sizeof(T));
+    bytes(&v, sizeof(T));
   }
   template <class T>
   void vec(const std::vector<T>& v) {
     pod(static_cast<std::uint64_t>(v.size()));
-    const auto* p = reinterpret_cast<const char*>(v.data());
-    buf.insert(buf.end(), p, p + v.size() * sizeof(T));
+    bytes(v.data(), v.size() * sizeof(T));
+  }
+  void bytes(const void* p, std::size_t n) {
+    const std::size_t at = buf.size();
+    buf.resize(at + n);
+    if (n) std::memcpy(buf.data() + at, p, n);
   }
   void arr(const VecArray& a) {
     vec(a.x);
@@ -107,7 +110,7 @@ void write_checkpoint(const std::string& path, const System& s, std::uint64_t fi
   const NeighbourList& nl = s.neighbours();
   const SystemParameters& p = s.parameters();
   Out o;
-  o.buf.insert(o.buf.end(), magic, magic + 8);
+  o.bytes(magic, 8);
   o.pod(version);
   o.pod(fingerprint);
   o.pod(static_cast<std::int64_t>(pd.size()));
@@ -155,7 +158,8 @@ CheckpointHeader read_checkpoint(const std::string& path, System& s) {
 
   In in(buf, body, path);
   in.pod<std::array<char, 8>>();
-  if (in.pod<std::uint32_t>() != version) in.fail("unsupported version");
+  const auto file_version = in.pod<std::uint32_t>();
+  if (file_version < 1 || file_version > version) in.fail("unsupported version " + std::to_string(file_version));
   CheckpointHeader h;
   h.fingerprint = in.pod<std::uint64_t>();
   h.particles = in.pod<std::int64_t>();
@@ -185,7 +189,7 @@ CheckpointHeader read_checkpoint(const std::string& path, System& s) {
   auto partner = in.vec<std::uint32_t>();
   auto springs = to_vec3(in.vec<double>());
   auto wall = to_vec3(in.vec<double>());
-  h.extra = in.vec<char>();
+  if (file_version >= 2) h.extra = in.vec<char>();  // version 1 had no extra state
   if (start.size() != n + 1 || springs.size() != partner.size() || wall.size() != n || ref.size() != n ||
       start.back() != partner.size())
     in.fail("neighbour list of the wrong shape");
