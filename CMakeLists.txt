@@ -21,6 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 option(RHEODRUM_TESTS "Build the GoogleTest suite" ON)
 
 add_subdirectory(dem)
+add_subdirectory(compare)
 
 if(RHEODRUM_TESTS)
   enable_testing()

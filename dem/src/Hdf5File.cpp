@@ -117,6 +117,22 @@ void Hdf5File::attribute(const std::string& object, const std::string& name, con
   check(H5Awrite(a.get(), type.get(), &p), path_ + ": attribute " + name);
 }
 
+std::vector<std::string> Hdf5File::group_names(const std::string& group) const {
+  struct Collect {
+    static herr_t add(hid_t g, const char* name, const H5L_info_t*, void* out) {
+      const hid_t o = H5Oopen(g, name, H5P_DEFAULT);
+      if (o < 0) return 0;
+      if (H5Iget_type(o) == H5I_GROUP) static_cast<std::vector<std::string>*>(out)->push_back(name);
+      H5Oclose(o);
+      return 0;
+    }
+  };
+  std::vector<std::string> out;
+  Hdf5Handle g(checked(H5Gopen2(file_.get(), group.c_str(), H5P_DEFAULT), path_ + ": no group " + group), H5Gclose);
+  check(H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, &Collect::add, &out), path_ + ": cannot list " + group);
+  return out;
+}
+
 bool Hdf5File::exists(const std::string& name) const {
   return H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) > 0;
 }

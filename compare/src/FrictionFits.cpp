@@ -1,0 +1,161 @@
+#include "FrictionFits.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "MuILaws.hpp"
+#include "Hdf5File.hpp"
+
+namespace rheodrum {
+
+FitModel jop_model() {
+  const muI::JopLaw lit = muI::JopLaw::literature();
+  return {"Jop", {"mu1", "mu2", "I0"}, {lit.mu1, lit.mu2, lit.I0},
+          [](double I, const double* p) { return muI::JopLaw{p[0], p[1], p[2]}.mu(I); },
+          [](double I, const double* p, double* g) { muI::JopLaw{p[0], p[1], p[2]}.gradient(I, g); }};
+}
+
+FitModel da_cruz_model() {
+  const muI::DaCruzLaw lit = muI::DaCruzLaw::literature();
+  return {"daCruz", {"muMin", "b"}, {lit.mu_min, lit.b},
+          [](double I, const double* p) { return muI::DaCruzLaw{p[0], p[1]}.mu(I); },
+          [](double I, const double* p, double* g) { muI::DaCruzLaw{p[0], p[1]}.gradient(I, g); }};
+}
+
+FitModel log_linear_model() {
+  return {"logLinear", {"c", "d", "e"}, {0.5, 0.02, 0.0},
+          [](double I, const double* p) { return muI::LogLinearLaw{p[0], p[1], p[2]}.mu(I); },
+          [](double I, const double* p, double* g) { muI::LogLinearLaw{p[0], p[1], p[2]}.gradient(I, g); }};
+}
+
+FitModel phi_model() {
+  return {"phi", {"phi0", "a"}, {0.6, 0.1}, [](double I, const double* p) { return p[0] - p[1] * I; },
+          [](double I, const double*, double* g) {
+            g[0] = 1.0;
+            g[1] = -I;
+          }};
+}
+
+namespace {
+std::vector<std::string> run_groups(const std::string& path) {
+  const Hdf5File f = Hdf5File::open_read(path);
+  std::vector<std::string> out;
+  for (const std::string& g : f.group_names("/"))
+    if (g != "grid") out.push_back(g);
+  return out;
+}
+std::vector<double> read(const Hdf5File& f, const std::string& name) {
+  std::size_t r = 0, c = 0;
+  return f.read_doubles(name, r, c);
+}
+}  // namespace
+
+BinSample read_valid_bins(const std::string& path, const SampleFilter& filter) {
+  BinSample s;
+  const Hdf5File f = Hdf5File::open_read(path);
+  std::vector<std::string> runs = run_groups(path);
+  if (!filter.runs.empty()) {
+    for (const auto& r : filter.runs)
+      if (std::find(runs.begin(), runs.end(), r) == runs.end()) throw FitError(path + ": has no run '" + r + "'");
+    runs = filter.runs;
+  }
+  if (runs.empty()) throw FitError(path + ": holds no runs");
+  for (const auto& run : runs) {
+    const auto valid = read(f, "/" + run + "/valid"), I = read(f, "/" + run + "/I"), mu = read(f, "/" + run + "/mu"),
+               phi = read(f, "/" + run + "/phi"), count = read(f, "/" + run + "/count");
+    for (std::size_t b = 0; b < valid.size(); ++b) {
+      if (valid[b] != 1.0) continue;
+      if (!std::isfinite(I[b]) || !std::isfinite(mu[b]) || !std::isfinite(phi[b]))
+        throw FitError(path + ": /" + run + ": bin " + std::to_string(b) + " is valid but I, mu or phi is NaN");
+      if (I[b] < filter.I_min || I[b] > filter.I_max) continue;
+      s.I.push_back(I[b]);
+      s.mu.push_back(mu[b]);
+      s.phi.push_back(phi[b]);
+      s.count.push_back(count[b]);
+    }
+    s.runs.push_back(run);
+  }
+  return s;
+}
+
+FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, bool weighted) {
+  FitReport r;
+  r.source = path;
+  r.sample = read_valid_bins(path, filter);
+  const std::vector<double> w = weighted ? r.sample.count : std::vector<double>{};
+  for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()})
+    r.laws.emplace_back(m, fit(m, r.sample.I, r.sample.mu, w));
+  r.phi = {phi_model(), fit(phi_model(), r.sample.I, r.sample.phi, w)};
+  return r;
+}
+
+namespace {
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+void json_fit(std::ostringstream& o, const FitModel& m, const FitResult& f) {
+  o << "{\"parameters\": {";
+  for (std::size_t k = 0; k < m.parameters.size(); ++k)
+    o << (k ? ", " : "") << "\"" << m.parameters[k] << "\": {\"value\": " << num(f.value[k])
+      << ", \"std_error\": " << num(f.std_error[k]) << "}";
+  o << "}, \"rmse\": " << num(f.rmse) << ", \"bins\": " << f.points << "}";
+}
+}  // namespace
+
+std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted) {
+  std::ostringstream o;
+  o << "{\n  \"source\": \"" << r.source << "\",\n  \"runs\": [";
+  for (std::size_t k = 0; k < r.sample.runs.size(); ++k) o << (k ? ", " : "") << "\"" << r.sample.runs[k] << "\"";
+  o << "],\n  \"bins\": " << r.sample.I.size() << ",\n  \"I_range\": [" << num(f.I_min) << ", "
+    << (std::isinf(f.I_max) ? std::string("null") : num(f.I_max)) << "],\n  \"weighted\": " << (weighted ? "true" : "false")
+    << ",\n  \"laws\": {\n";
+  for (std::size_t k = 0; k < r.laws.size(); ++k) {
+    o << "    \"" << r.laws[k].first.name << "\": ";
+    json_fit(o, r.laws[k].first, r.laws[k].second);
+    o << (k + 1 < r.laws.size() ? ",\n" : "\n");
+  }
+  o << "  },\n  \"phi\": ";
+  json_fit(o, r.phi.first, r.phi.second);
+  o << "\n}\n";
+  return o.str();
+}
+
+std::string fits_table(const FitReport& r) {
+  std::ostringstream o;
+  o << "Fits over " << r.sample.I.size() << " valid bins of " << r.sample.runs.size() << " run(s) in " << r.source << "\n";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%-10s %-7s %14s %14s %10s\n", "law", "param", "value", "std. error", "RMSE");
+  o << buf;
+  const auto rows = [&](const FitModel& m, const FitResult& f) {
+    for (std::size_t k = 0; k < m.parameters.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%-10s %-7s %14.6g %14.3g %10s\n", k ? "" : m.name.c_str(), m.parameters[k].c_str(),
+                    f.value[k], f.std_error[k], k ? "" : num(f.rmse).substr(0, 8).c_str());
+      o << buf;
+    }
+  };
+  for (const auto& [m, f] : r.laws) rows(m, f);
+  rows(r.phi.first, r.phi.second);
+  return o.str();
+}
+
+std::string openfoam_fragment(const FitReport& r) {
+  std::ostringstream o;
+  o << "// mu(I) coefficients fitted to the DEM by `compare fit " << r.source << "` (" << r.sample.I.size()
+    << " valid bins). #include this file in constant/transportProperties.\n";
+  const char* dict[] = {"JopMuICoeffs", "daCruzMuICoeffs", "logLinearMuICoeffs"};
+  for (std::size_t k = 0; k < r.laws.size(); ++k) {
+    o << dict[k] << "\n{\n";
+    const auto& [m, f] = r.laws[k];
+    for (std::size_t q = 0; q < m.parameters.size(); ++q)
+      o << "    " << m.parameters[q] << "    " << num(f.value[q]) << ";  // +- " << num(f.std_error[q]) << "\n";
+    o << "}\n";
+  }
+  return o.str();
+}
+
+}  // namespace rheodrum

@@ -1,0 +1,41 @@
+#pragma once
+// The fits of SPEC §4 on the valid bins of dem.h5: the three friction laws μ(I) and φ(I).
+#include <string>
+#include <vector>
+
+#include "LeastSquaresFit.hpp"
+
+namespace rheodrum {
+
+FitModel jop_model();         // μ₁, μ₂, I₀; started from the literature values
+FitModel da_cruz_model();     // μ_min, b
+FitModel log_linear_model();  // c, d, e
+FitModel phi_model();         // φ = φ₀ − a I
+
+// The valid bins of the runs of a dem.h5 file, optionally restricted.
+struct BinSample {
+  std::vector<double> I, mu, phi, count;
+  std::vector<std::string> runs;  // group names used
+};
+struct SampleFilter {
+  double I_min = 0, I_max = INFINITY;
+  std::vector<std::string> runs;  // empty: all
+};
+BinSample read_valid_bins(const std::string& dem_h5, const SampleFilter& f);
+
+struct FitReport {
+  std::string source;
+  BinSample sample;
+  std::vector<std::pair<FitModel, FitResult>> laws;  // Jop, da Cruz, log-linear
+  std::pair<FitModel, FitResult> phi;
+};
+
+FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, bool weight_by_count);
+
+std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted);
+std::string fits_table(const FitReport& r);
+// The fitted coefficients as OpenFOAM dictionary entries (JopMuICoeffs, daCruzMuICoeffs,
+// logLinearMuICoeffs), ready to #include in a continuum case's transportProperties.
+std::string openfoam_fragment(const FitReport& r);
+
+}  // namespace rheodrum
