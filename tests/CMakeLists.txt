@@ -18,3 +18,13 @@ include(GoogleTest)
 # One OpenMP thread per test: ctest runs tests side by side, and oversubscribed OpenMP spins.
 # (The thread-count test asks for 2 threads explicitly.)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
+add_executable(compare_tests compare/test_fits.cpp compare/test_figures.cpp)
+target_link_libraries(compare_tests PRIVATE rheodrum_compare GTest::gtest_main)
+target_include_directories(compare_tests PRIVATE dem)
+target_compile_definitions(compare_tests PRIVATE
+  RHEODRUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DEM_EXECUTABLE="$<TARGET_FILE:dem>"
+  COMPARE_EXECUTABLE="$<TARGET_FILE:compare>")
+add_dependencies(compare_tests dem compare)
+gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -81,14 +81,33 @@ BinSample read_valid_bins(const std::string& path, const SampleFilter& filter) {
   return s;
 }
 
+bool FitReport::any() const {
+  for (const auto& l : laws)
+    if (l.ok()) return true;
+  return false;
+}
+
+namespace {
+LawFit try_fit(const FitModel& m, const std::vector<double>& x, const std::vector<double>& y,
+               const std::vector<double>& w) {
+  LawFit l{m, {}, {}};
+  try {
+    l.result = fit(m, x, y, w);
+  } catch (const FitError& e) {
+    l.error = e.what();
+  }
+  return l;
+}
+}  // namespace
+
 FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, bool weighted) {
   FitReport r;
   r.source = path;
   r.sample = read_valid_bins(path, filter);
   const std::vector<double> w = weighted ? r.sample.count : std::vector<double>{};
   for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()})
-    r.laws.emplace_back(m, fit(m, r.sample.I, r.sample.mu, w));
-  r.phi = {phi_model(), fit(phi_model(), r.sample.I, r.sample.phi, w)};
+    r.laws.push_back(try_fit(m, r.sample.I, r.sample.mu, w));
+  r.phi = try_fit(phi_model(), r.sample.I, r.sample.phi, w);
   return r;
 }
 
@@ -98,7 +117,21 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
-void json_fit(std::ostringstream& o, const FitModel& m, const FitResult& f) {
+std::string escaped(const std::string& t) {
+  std::string out;
+  for (const char c : t) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+void json_fit(std::ostringstream& o, const LawFit& l) {
+  if (!l.ok()) {
+    o << "{\"error\": \"" << escaped(l.error) << "\"}";
+    return;
+  }
+  const FitModel& m = l.model;
+  const FitResult& f = l.result;
   o << "{\"parameters\": {";
   for (std::size_t k = 0; k < m.parameters.size(); ++k)
     o << (k ? ", " : "") << "\"" << m.parameters[k] << "\": {\"value\": " << num(f.value[k])
@@ -115,12 +148,12 @@ std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted) 
     << (std::isinf(f.I_max) ? std::string("null") : num(f.I_max)) << "],\n  \"weighted\": " << (weighted ? "true" : "false")
     << ",\n  \"laws\": {\n";
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
-    o << "    \"" << r.laws[k].first.name << "\": ";
-    json_fit(o, r.laws[k].first, r.laws[k].second);
+    o << "    \"" << r.laws[k].model.name << "\": ";
+    json_fit(o, r.laws[k]);
     o << (k + 1 < r.laws.size() ? ",\n" : "\n");
   }
   o << "  },\n  \"phi\": ";
-  json_fit(o, r.phi.first, r.phi.second);
+  json_fit(o, r.phi);
   o << "\n}\n";
   return o.str();
 }
@@ -131,15 +164,21 @@ std::string fits_table(const FitReport& r) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "%-10s %-7s %14s %14s %10s\n", "law", "param", "value", "std. error", "RMSE");
   o << buf;
-  const auto rows = [&](const FitModel& m, const FitResult& f) {
+  const auto rows = [&](const LawFit& l) {
+    const FitModel& m = l.model;
+    const FitResult& f = l.result;
+    if (!l.ok()) {
+      o << m.name << ": not fitted: " << l.error << "\n";
+      return;
+    }
     for (std::size_t k = 0; k < m.parameters.size(); ++k) {
       std::snprintf(buf, sizeof buf, "%-10s %-7s %14.6g %14.3g %10s\n", k ? "" : m.name.c_str(), m.parameters[k].c_str(),
                     f.value[k], f.std_error[k], k ? "" : num(f.rmse).substr(0, 8).c_str());
       o << buf;
     }
   };
-  for (const auto& [m, f] : r.laws) rows(m, f);
-  rows(r.phi.first, r.phi.second);
+  for (const auto& l : r.laws) rows(l);
+  rows(r.phi);
   return o.str();
 }
 
@@ -149,8 +188,13 @@ std::string openfoam_fragment(const FitReport& r) {
     << " valid bins). #include this file in constant/transportProperties.\n";
   const char* dict[] = {"JopMuICoeffs", "daCruzMuICoeffs", "logLinearMuICoeffs"};
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
+    if (!r.laws[k].ok()) {
+      o << "// " << dict[k] << ": not fitted (" << r.laws[k].error << ")\n";
+      continue;
+    }
     o << dict[k] << "\n{\n";
-    const auto& [m, f] = r.laws[k];
+    const FitModel& m = r.laws[k].model;
+    const FitResult& f = r.laws[k].result;
     for (std::size_t q = 0; q < m.parameters.size(); ++q)
       o << "    " << m.parameters[q] << "    " << num(f.value[q]) << ";  // +- " << num(f.std_error[q]) << "\n";
     o << "}\n";

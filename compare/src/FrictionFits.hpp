@@ -23,13 +23,22 @@ struct SampleFilter {
 };
 BinSample read_valid_bins(const std::string& dem_h5, const SampleFilter& f);
 
+struct LawFit {
+  FitModel model;
+  FitResult result;
+  std::string error;  // why the data did not determine this law (then no result)
+  bool ok() const { return error.empty(); }
+};
+
 struct FitReport {
   std::string source;
   BinSample sample;
-  std::vector<std::pair<FitModel, FitResult>> laws;  // Jop, da Cruz, log-linear
-  std::pair<FitModel, FitResult> phi;
+  std::vector<LawFit> laws;  // Jop, da Cruz, log-linear
+  LawFit phi;
+  bool any() const;          // at least one law fitted
 };
 
+// Each law is fitted on its own: one the data cannot determine is reported, not fitted.
 FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, bool weight_by_count);
 
 std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted);

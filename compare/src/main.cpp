@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     write_text(out + "/muIFits", openfoam_fragment(r));
     std::printf("%s", fits_table(r).c_str());
     std::printf("written: %s/fits.json, %s/muIFits\n", out.c_str(), out.c_str());
+    if (!r.any()) throw FitError(dem_h5 + ": the valid bins determine none of the friction laws");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "compare: error: %s\n", e.what());
     return 1;

@@ -1,0 +1,96 @@
+// Friction-law fits: known parameters recovered from synthetic data with noise, standard errors
+// that agree with a bootstrap, clear errors for degenerate input, and the figure step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <random>
+
+#include "FrictionFits.hpp"
+#include "MuILaws.hpp"
+
+using namespace rheodrum;
+
+namespace {
+struct Synthetic {
+  std::vector<double> I, mu;
+};
+// I log-uniform in [1e-3, 1], Gaussian noise σ on μ.
+Synthetic draw(const FitModel& m, const std::vector<double>& truth, double sigma, unsigned seed, std::size_t n = 300) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(std::log(1e-3), 0.0);
+  std::normal_distribution<double> noise(0.0, sigma);
+  Synthetic s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double I = std::exp(u(rng));
+    s.I.push_back(I);
+    s.mu.push_back(m.value(I, truth.data()) + noise(rng));
+  }
+  return s;
+}
+
+void check_recovery(const FitModel& m, const std::vector<double>& truth) {
+  const Synthetic s = draw(m, truth, 0.02, 42);
+  const FitResult f = fit(m, s.I, s.mu);
+  ASSERT_EQ(f.value.size(), truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k)
+    EXPECT_NEAR(f.value[k], truth[k], 2 * f.std_error[k]) << m.name << " " << m.parameters[k];
+  EXPECT_NEAR(f.rmse, 0.02, 0.003);
+
+  // Bootstrap: refit resampled data; the spread of each parameter against its standard error.
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, s.I.size() - 1);
+  const int B = 200;
+  std::vector<double> sum(truth.size()), sum2(truth.size());
+  for (int b = 0; b < B; ++b) {
+    Synthetic r;
+    for (std::size_t i = 0; i < s.I.size(); ++i) {
+      const std::size_t j = pick(rng);
+      r.I.push_back(s.I[j]);
+      r.mu.push_back(s.mu[j]);
+    }
+    const FitResult fb = fit(m, r.I, r.mu);
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      sum[k] += fb.value[k];
+      sum2[k] += fb.value[k] * fb.value[k];
+    }
+  }
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const double mean = sum[k] / B, sd = std::sqrt(sum2[k] / B - mean * mean);
+    EXPECT_NEAR(f.std_error[k], sd, 0.3 * sd) << m.name << " " << m.parameters[k];
+  }
+}
+}  // namespace
+
+TEST(Fits, JopRecoversKnownParameters) { check_recovery(jop_model(), {0.38, 0.64, 0.28}); }
+TEST(Fits, DaCruzRecoversKnownParameters) { check_recovery(da_cruz_model(), {0.3, 0.9}); }
+TEST(Fits, LogLinearRecoversKnownParameters) { check_recovery(log_linear_model(), {0.55, 0.03, 0.2}); }
+
+TEST(Fits, DegenerateInputIsAnErrorNotAFit) {
+  EXPECT_THROW(fit(jop_model(), {0.1, 0.2, 0.3}, {0.4, 0.5, 0.55}), FitError);  // 3 points, 3 parameters
+  try {
+    fit(da_cruz_model(), std::vector<double>(20, 0.1), std::vector<double>(20, 0.4));
+    ADD_FAILURE() << "all I equal must not fit";
+  } catch (const FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("not determined"), std::string::npos) << e.what();
+  }
+  std::vector<double> I{0.01, 0.02, 0.05, 0.1, 0.2}, mu{0.4, 0.42, NAN, 0.5, 0.55};
+  try {
+    fit(da_cruz_model(), I, mu);
+    ADD_FAILURE() << "NaN must not fit";
+  } catch (const FitError& e) {
+    EXPECT_NE(std::string(e.what()).find("NaN"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Fits, LawsAndDerivatives) {
+  const muI::JopLaw j = muI::JopLaw::literature();
+  EXPECT_NEAR(j.mu1, std::tan(20.9 * std::numbers::pi / 180), 1e-15);
+  EXPECT_NEAR(j.mu(j.I0), 0.5 * (j.mu1 + j.mu2), 1e-15);
+  const double h = 1e-6, I = 0.1;
+  EXPECT_NEAR(j.dmu_dI(I), (j.mu(I + h) - j.mu(I - h)) / (2 * h), 1e-8);
+  const muI::LogLinearLaw l{0.5, 0.03, 0.2};
+  EXPECT_NEAR(l.dmu_dI(I), (l.mu(I + h) - l.mu(I - h)) / (2 * h), 1e-7);
+  EXPECT_NEAR(muI::nu(muI::DaCruzLaw{0.25, 1.1}, 0.5), 0.5 * 1.1 / 0.8, 1e-15);
+}
