@@ -28,3 +28,10 @@ target_compile_definitions(compare_tests PRIVATE
   COMPARE_EXECUTABLE="$<TARGET_FILE:compare>")
 add_dependencies(compare_tests dem compare)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The μ(I) header, compiled as C++11 (the standard OpenFOAM v1912's wmake uses).
+add_executable(muI_tests continuum/test_muI.cpp)
+target_include_directories(muI_tests PRIVATE ${PROJECT_SOURCE_DIR}/continuum/muI)
+target_link_libraries(muI_tests PRIVATE GTest::gtest_main)
+set_target_properties(muI_tests PROPERTIES CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON)
+gtest_discover_tests(muI_tests DISCOVERY_TIMEOUT 60)

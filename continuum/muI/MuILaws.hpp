@@ -60,6 +60,86 @@ double nu(const Law& law, double I) {
   return I * law.dmu_dI(I) / law.mu(I);
 }
 
+// Well-posedness coefficient (Barker et al. 2015): the 2-D incompressible equations are
+// well-posed where C(I) = 4ν² − 4ν + μ²(1 − ν/2)² < 0, ill-posed where C > 0.
+template <class Law>
+double wellposedness(const Law& law, double I) {
+  const double n = nu(law, I), m = law.mu(I);
+  return 4.0 * n * n - 4.0 * n + m * m * (1.0 - 0.5 * n) * (1.0 - 0.5 * n);
+}
+
+// A root of C(I) in [lo, hi] where C changes sign, by bisection in ln I.
+template <class Law>
+double wellposedness_root(const Law& law, double lo, double hi) {
+  double a = std::log(lo), b = std::log(hi);
+  const bool rising = wellposedness(law, lo) < 0.0;
+  for (int it = 0; it < 200; ++it) {
+    const double m = 0.5 * (a + b);
+    const bool below = wellposedness(law, std::exp(m)) < 0.0;
+    if (below == rising) a = m;
+    else b = m;
+  }
+  return std::exp(0.5 * (a + b));
+}
+
+// The well-posed window (I_low, I_high) of a law: C < 0 between them. Scans ln I over
+// [1e-8, 1e3] for the first sign change into and out of C < 0; {0, 0} when never well-posed.
+struct Window {
+  double low, high;
+};
+template <class Law>
+Window wellposed_window(const Law& law) {
+  const int n = 2200;
+  const double l0 = std::log(1e-8), l1 = std::log(1e3);
+  double prev = std::exp(l0);
+  bool inside = wellposedness(law, prev) < 0.0;
+  Window w = {inside ? prev : 0.0, 0.0};
+  for (int k = 1; k <= n; ++k) {
+    const double I = std::exp(l0 + (l1 - l0) * k / n);
+    const bool now = wellposedness(law, I) < 0.0;
+    if (now && !inside) w.low = wellposedness_root(law, prev, I);
+    if (!now && inside) {
+      w.high = wellposedness_root(law, prev, I);
+      return w;
+    }
+    inside = now;
+    prev = I;
+  }
+  w.high = inside ? std::exp(l1) : 0.0;
+  return w;
+}
+
+// The Jop law with a μ_∞ I term at large I (Barker & Gray 2017, above I₁ᴺ):
+// μ = (μ₁ I₀ + μ₂ I + μ_∞ I²) / (I₀ + I).
+struct JopInfinityLaw {
+  double mu1, mu2, I0, mu_inf;
+  double mu(double I) const { return (mu1 * I0 + mu2 * I + mu_inf * I * I) / (I0 + I); }
+  double dmu_dI(double I) const {
+    return ((mu2 + 2.0 * mu_inf * I) * (I0 + I) - (mu1 * I0 + mu2 * I + mu_inf * I * I)) / ((I0 + I) * (I0 + I));
+  }
+};
+
+// Barker & Gray (2017) partially regularised law: JopInfinityLaw above I₁ᴺ (the lower root of
+// its C), sqrt(α / ln(A₋/I)) below, with A₋ making μ continuous. α < 2 is required; α = 1.9,
+// μ_∞ = 0.05 are the usual values.
+struct BarkerGrayLaw {
+  JopInfinityLaw upper;
+  double alpha, I1N, A_minus;
+
+  static BarkerGrayLaw make(double mu1, double mu2, double I0, double mu_inf = 0.05, double alpha = 1.9) {
+    const JopInfinityLaw up = {mu1, mu2, I0, mu_inf};
+    const double i1 = wellposed_window(up).low;
+    const double m = up.mu(i1);
+    BarkerGrayLaw l = {up, alpha, i1, i1 * std::exp(alpha / (m * m))};
+    return l;
+  }
+  double mu(double I) const { return I < I1N ? std::sqrt(alpha / std::log(A_minus / I)) : upper.mu(I); }
+  double dmu_dI(double I) const {
+    if (I >= I1N) return upper.dmu_dI(I);
+    return 0.5 * std::sqrt(alpha) * std::pow(std::log(A_minus / I), -1.5) / I;
+  }
+};
+
 }  // namespace muI
 }  // namespace rheodrum
 
