@@ -1,0 +1,217 @@
+/*---------------------------------------------------------------------------*\
+    rheodrum: mu(I) viscosity models for OpenFOAM v1912
+\*---------------------------------------------------------------------------*/
+
+#include "muIViscosity.H"
+#include "MuILaws.hpp"
+
+#include <functional>
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    defineTypeNameAndDebug(muIViscosity, 0);
+}
+}
+
+namespace
+{
+// The derived class's law, seen by the OpenFOAM-free well-posedness formula.
+struct VirtualLaw
+{
+    const std::function<double(double)> mu, dmu_dI;
+};
+}
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::viscosityModels::muIViscosity::readCommon(const dictionary& dict)
+{
+    d_ = dimensionedScalar("particleDiameter", dimLength, dict);
+    rhoP_ = dimensionedScalar("particleDensity", dimDensity, dict);
+    rho_ = dimensionedScalar("rho", dimDensity, dict);
+    pMin_ = dimensionedScalar("pMin", dimPressure, dict);
+    pName_ = dict.lookupOrDefault<word>("p", "p");
+    nuMax_ = dimensionedScalar("nuMax", dimViscosity, dict);
+    gammaDotMin_ =
+        dimensionedScalar("gammaDotMin", dimless/dimTime, dict.lookupOrDefault<scalar>("gammaDotMin", 0));
+
+    const word reg(dict.lookupOrDefault<word>("regularisation", "viscosityCap"));
+    if (reg == "viscosityCap") regularisation_ = regularisationType::viscosityCap;
+    else if (reg == "minStrainRate") regularisation_ = regularisationType::minStrainRate;
+    else if (reg == "none") regularisation_ = regularisationType::none;
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "regularisation " << reg << " is not one of viscosityCap, minStrainRate, none"
+            << exit(FatalIOError);
+    }
+    if (regularisation_ == regularisationType::minStrainRate && gammaDotMin_.value() <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "regularisation minStrainRate needs gammaDotMin > 0" << exit(FatalIOError);
+    }
+    if (d_.value() <= 0 || rhoP_.value() <= 0 || rho_.value() <= 0 || pMin_.value() <= 0 || nuMax_.value() <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "particleDiameter, particleDensity, rho, pMin and nuMax must be > 0" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::viscosityModels::muIViscosity::evaluate
+(
+    const scalarField& gammaDot,
+    const scalarField& p,
+    scalarField& nu,
+    scalarField& I,
+    scalarField& mu,
+    scalarField& regularised,
+    scalarField& C
+) const
+{
+    const scalar d = d_.value(), rhoP = rhoP_.value(), rho = rho_.value();
+    const scalar pMin = pMin_.value(), nuMax = nuMax_.value(), gMin = gammaDotMin_.value();
+    const VirtualLaw law
+    {
+        [this](double x) { return muOf(x); },
+        [this](double x) { return dmuDIOf(x); }
+    };
+    forAll(gammaDot, i)
+    {
+        const scalar pi = max(p[i], pMin);
+        scalar g = gammaDot[i];
+        bool active = false;
+        if (regularisation_ == regularisationType::minStrainRate && g < gMin)
+        {
+            g = gMin;
+            active = true;
+        }
+        g = max(g, VSMALL);
+        const scalar Ii = g*d*sqrt(rhoP/pi);
+        const scalar mui = muOf(Ii);
+        scalar nui = mui*pi/(rho*g);
+        if (nui > nuMax)
+        {
+            // The cap of viscosityCap, and the unavoidable one of the others.
+            nui = nuMax;
+            active = true;
+        }
+        nu[i] = nui;
+        I[i] = Ii;
+        mu[i] = mui;
+        regularised[i] = active ? 1 : 0;
+        C[i] = rheodrum::muI::wellposedness(law, Ii);
+    }
+}
+
+
+void Foam::viscosityModels::muIViscosity::calcNu()
+{
+    const volScalarField gammaDot(strainRate());
+    const bool havePressure = U_.db().foundObject<volScalarField>(pName_);
+    tmp<volScalarField> tp;
+    if (havePressure)
+    {
+        tp = tmp<volScalarField>(U_.db().lookupObject<volScalarField>(pName_));
+    }
+    else
+    {
+        tp = tmp<volScalarField>::New
+        (
+            IOobject("pFloor", U_.time().timeName(), U_.db()),
+            U_.mesh(),
+            pMin_
+        );
+    }
+    const volScalarField& p = tp();
+
+    evaluate
+    (
+        gammaDot.primitiveField(), p.primitiveField(),
+        nu_.primitiveFieldRef(), I_.primitiveFieldRef(), mu_.primitiveFieldRef(),
+        regularised_.primitiveFieldRef(), wellposedness_.primitiveFieldRef()
+    );
+    forAll(nu_.boundaryField(), patchi)
+    {
+        evaluate
+        (
+            gammaDot.boundaryField()[patchi], p.boundaryField()[patchi],
+            nu_.boundaryFieldRef()[patchi], I_.boundaryFieldRef()[patchi], mu_.boundaryFieldRef()[patchi],
+            regularised_.boundaryFieldRef()[patchi], wellposedness_.boundaryFieldRef()[patchi]
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * //
+
+void Foam::viscosityModels::muIViscosity::initialise()
+{
+    calcNu();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityModels::muIViscosity::muIViscosity
+(
+    const word& name,
+    const dictionary& viscosityProperties,
+    const volVectorField& U,
+    const surfaceScalarField& phi
+)
+:
+    viscosityModel(name, viscosityProperties, U, phi),
+    d_("particleDiameter", dimLength, Zero),
+    rhoP_("particleDensity", dimDensity, Zero),
+    rho_("rho", dimDensity, Zero),
+    pMin_("pMin", dimPressure, Zero),
+    pName_("p"),
+    regularisation_(regularisationType::viscosityCap),
+    nuMax_("nuMax", dimViscosity, Zero),
+    gammaDotMin_("gammaDotMin", dimless/dimTime, Zero),
+    nu_
+    (
+        IOobject(name, U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimViscosity, Zero)
+    ),
+    I_
+    (
+        IOobject("I", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimless, Zero)
+    ),
+    mu_
+    (
+        IOobject("muI", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimless, Zero)
+    ),
+    regularised_
+    (
+        IOobject("muIRegularised", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimless, Zero)
+    ),
+    wellposedness_
+    (
+        IOobject("muIWellposedness", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimless, Zero)
+    )
+{
+    readCommon(viscosityProperties);
+}
+
+
+// * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * * //
+
+bool Foam::viscosityModels::muIViscosity::read(const dictionary& viscosityProperties)
+{
+    viscosityModel::read(viscosityProperties);
+    readCommon(viscosityProperties);
+    return true;
+}
