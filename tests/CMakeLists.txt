@@ -35,3 +35,14 @@ target_include_directories(muI_tests PRIVATE ${PROJECT_SOURCE_DIR}/continuum/muI
 target_link_libraries(muI_tests PRIVATE GTest::gtest_main)
 set_target_properties(muI_tests PROPERTIES CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON)
 gtest_discover_tests(muI_tests DISCOVERY_TIMEOUT 60)
+
+# The OpenFOAM side (needs scripts/openfoam-toolchain and continuum/Allwmake, which ./Alltest runs):
+# the rebuilt solver keeps air at rest on the O-grid, mu(I) reaches the Bagnold profile on an
+# incline, a Newtonian drum spins up to solid-body rotation.
+option(RHEODRUM_OPENFOAM_TESTS "Run the OpenFOAM verification cases" ON)
+if(RHEODRUM_OPENFOAM_TESTS)
+  foreach(case air-at-rest inclined-plane spin-up)
+    add_test(NAME continuum.${case} COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/${case}/Allrun)
+    set_tests_properties(continuum.${case} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()
