@@ -8,7 +8,8 @@
 
 namespace rheodrum {
 
-std::string run_group_name(double rpm);  // "rpm14", "rpm22.1"
+// The name of a run at this speed: its directory in a sweep, its group in dem.h5 ("rpm07", "rpm22.1").
+std::string run_group_name(double rpm);
 
 void write_fields(const std::string& path, const std::vector<HomogenisedRun>& runs, const HomogeniserOptions& o);
 

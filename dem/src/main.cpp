@@ -39,12 +39,6 @@ void add_common(CLI::App* app, CommonOptions& o) {
   app->add_flag("--quiet", o.quiet, "No progress on stderr");
 }
 
-std::string rpm_dir(double rpm) {
-  char buf[32];
-  if (rpm == std::round(rpm)) std::snprintf(buf, sizeof buf, "rpm%02d", static_cast<int>(rpm));
-  else std::snprintf(buf, sizeof buf, "rpm%g", rpm);
-  return buf;
-}
 
 void report(const std::string& dir, const RunResult& r) {
   if (r.complete) std::printf("%s: complete (%.3g particle-steps/s)\n", dir.c_str(), r.particle_steps_per_second);
@@ -108,7 +102,7 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
     const auto spin = std::llround(base.spinup_time / base.dt);
     const auto sample = static_cast<long long>(base.snapshots * base.sample_interval);
     const double ps = n * static_cast<double>(settle + spin + sample);
-    std::printf("%-10s %12lld %12lld %12lld %16.4g\n", rpm_dir(rpm).c_str(), settle, spin, sample, ps);
+    std::printf("%-10s %12lld %12lld %12lld %16.4g\n", run_group_name(rpm).c_str(), settle, spin, sample, ps);
     total += ps;
     first = false;
   }
@@ -219,7 +213,7 @@ int main(int argc, char** argv) {
         std::vector<std::string> ov = sweep_o.overrides;
         ov.push_back("drum.rpm=" + std::to_string(rpm));
         const CaseConfig c = load_case(sweep_o.case_path, ov);
-        const std::string dir = sweep_o.out_dir + "/" + rpm_dir(rpm);
+        const std::string dir = sweep_o.out_dir + "/" + run_group_name(rpm);
         const bool started = std::filesystem::exists(dir + "/" + checkpoint_file);
         RunOptions o{dir, sweep_o.threads, sweep_o.resume && started, previous, -1, sweep_o.quiet};
         if (!sweep_o.quiet) std::fprintf(stderr, "sweep: %g rpm in %s\n", rpm, dir.c_str());

@@ -37,6 +37,7 @@ void Foam::viscosityModels::muIViscosity::readCommon(const dictionary& dict)
     gammaDotMin_ =
         dimensionedScalar("gammaDotMin", dimless/dimTime, dict.lookupOrDefault<scalar>("gammaDotMin", 0));
 
+    IMin_ = dict.lookupOrDefault<scalar>("IMin", 1e-6);
     const word reg(dict.lookupOrDefault<word>("regularisation", "viscosityCap"));
     if (reg == "viscosityCap") regularisation_ = regularisationType::viscosityCap;
     else if (reg == "minStrainRate") regularisation_ = regularisationType::minStrainRate;
@@ -90,7 +91,13 @@ void Foam::viscosityModels::muIViscosity::evaluate
         }
         g = max(g, VSMALL);
         const scalar Ii = g*d*sqrt(rhoP/pi);
-        const scalar mui = muOf(Ii);
+        const scalar mui = muOf(max(Ii, IMin_));
+        if (!(mui > 0))
+        {
+            FatalErrorInFunction
+                << "mu(I) = " << mui << " <= 0 at I = " << max(Ii, IMin_)
+                << ": the law's coefficients give no friction there; raise IMin" << exit(FatalError);
+        }
         scalar nui = mui*pi/(rho*g);
         if (nui > nuMax)
         {
@@ -172,6 +179,7 @@ Foam::viscosityModels::muIViscosity::muIViscosity
     regularisation_(regularisationType::viscosityCap),
     nuMax_("nuMax", dimViscosity, Zero),
     gammaDotMin_("gammaDotMin", dimless/dimTime, Zero),
+    IMin_(1e-6),
     nu_
     (
         IOobject(name, U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),

@@ -20,6 +20,8 @@ Description
         regularisation    viscosityCap;   // viscosityCap | minStrainRate | none
         nuMax             1;       // [m2/s]: the cap (for "none", the unavoidable cap, reported)
         gammaDotMin       1e-3;    // [1/s], for minStrainRate
+        IMin              1e-6;    // mu is evaluated at max(I, IMin): a law need not hold
+                                   // (log-linear: stay positive) down to I = 0
         <Law>Coeffs { ... }        // the law's coefficients
     \endverbatim
 
@@ -64,6 +66,7 @@ private:
         regularisationType regularisation_;
         dimensionedScalar nuMax_;
         dimensionedScalar gammaDotMin_;
+        scalar IMin_;
 
         volScalarField nu_;
         volScalarField I_;
