@@ -85,22 +85,22 @@ Hdf5Handle Hdf5File::open_object(const std::string& object) const {
                     H5Oclose);
 }
 
-void Hdf5File::attribute(const std::string& object, const std::string& name, double value) {
-  Hdf5Handle o = open_object(object);
+namespace {
+void scalar_attribute(hid_t object, const std::string& path, const std::string& name, hid_t type, const void* value) {
   Hdf5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Hdf5Handle a(checked(H5Acreate2(o.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       path_ + ": attribute " + name),
+  Hdf5Handle a(checked(H5Acreate2(object, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                       path + ": attribute " + name),
                H5Aclose);
-  check(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value), path_ + ": attribute " + name);
+  check(H5Awrite(a.get(), type, value), path + ": attribute " + name);
+}
+}  // namespace
+
+void Hdf5File::attribute(const std::string& object, const std::string& name, double value) {
+  scalar_attribute(open_object(object).get(), path_, name, H5T_NATIVE_DOUBLE, &value);
 }
 
 void Hdf5File::attribute(const std::string& object, const std::string& name, std::int64_t value) {
-  Hdf5Handle o = open_object(object);
-  Hdf5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Hdf5Handle a(checked(H5Acreate2(o.get(), name.c_str(), H5T_NATIVE_INT64, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       path_ + ": attribute " + name),
-               H5Aclose);
-  check(H5Awrite(a.get(), H5T_NATIVE_INT64, &value), path_ + ": attribute " + name);
+  scalar_attribute(open_object(object).get(), path_, name, H5T_NATIVE_INT64, &value);
 }
 
 void Hdf5File::attribute(const std::string& object, const std::string& name, const std::string& value) {

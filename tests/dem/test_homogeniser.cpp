@@ -195,24 +195,7 @@ TEST(Homogeniser, StaticPileIsHydrostatic) {
   BinAccumulator acc(geometry, o);
   for (int snap = 0; snap < 5; ++snap) {
     for (int k = 0; k < 1000; ++k) s.step();
-    SnapshotData sd;
-    sd.path = "pile";
-    sd.bead_diameter = d;
-    sd.bead_density = 2500;
-    sd.drum_radius = radius;
-    sd.length_z = length;
-    for (std::size_t i = 0; i < s.particles().size(); ++i) {
-      const Vec3 x = s.particles().position.get(i), v = s.particles().velocity.get(i);
-      sd.position.insert(sd.position.end(), {x.x, x.y, x.z});
-      sd.velocity.insert(sd.velocity.end(), {v.x, v.y, v.z});
-      sd.id.push_back(s.particles().id[i]);
-    }
-    for (const ContactRecord& r : s.contacts()) {
-      sd.pair.insert(sd.pair.end(), {r.i, r.j});
-      sd.force.insert(sd.force.end(), {r.force.x, r.force.y, r.force.z});
-      sd.branch.insert(sd.branch.end(), {r.branch.x, r.branch.y, r.branch.z});
-    }
-    acc.add(sd);
+    acc.add(capture_snapshot(s, 0.0));
   }
   const FieldSet f = derive(acc.primaries(), acc.bins(), geometry, o);
   const Bins& bins = acc.bins();
