@@ -24,6 +24,15 @@ struct VirtualLaw
 };
 }
 
+namespace
+{
+// A field the model computes and writes with the solution.
+Foam::IOobject output(const Foam::word& name, const Foam::volVectorField& U)
+{
+    return Foam::IOobject(name, U.time().timeName(), U.db(), Foam::IOobject::NO_READ, Foam::IOobject::AUTO_WRITE);
+}
+}
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::viscosityModels::muIViscosity::readCommon(const dictionary& dict)
@@ -180,36 +189,11 @@ Foam::viscosityModels::muIViscosity::muIViscosity
     nuMax_("nuMax", dimViscosity, Zero),
     gammaDotMin_("gammaDotMin", dimless/dimTime, Zero),
     IMin_(1e-6),
-    nu_
-    (
-        IOobject(name, U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
-        U.mesh(),
-        dimensionedScalar(dimViscosity, Zero)
-    ),
-    I_
-    (
-        IOobject("I", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
-        U.mesh(),
-        dimensionedScalar(dimless, Zero)
-    ),
-    mu_
-    (
-        IOobject("muI", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
-        U.mesh(),
-        dimensionedScalar(dimless, Zero)
-    ),
-    regularised_
-    (
-        IOobject("muIRegularised", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
-        U.mesh(),
-        dimensionedScalar(dimless, Zero)
-    ),
-    wellposedness_
-    (
-        IOobject("muIWellposedness", U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE),
-        U.mesh(),
-        dimensionedScalar(dimless, Zero)
-    )
+    nu_(output(name, U), U.mesh(), dimensionedScalar(dimViscosity, Zero)),
+    I_(output("I", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    mu_(output("muI", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    regularised_(output("muIRegularised", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    wellposedness_(output("muIWellposedness", U), U.mesh(), dimensionedScalar(dimless, Zero))
 {
     readCommon(viscosityProperties);
 }

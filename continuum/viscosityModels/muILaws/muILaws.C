@@ -1,0 +1,21 @@
+/*---------------------------------------------------------------------------*\
+    rheodrum: mu(I) viscosity models for OpenFOAM v1912
+\*---------------------------------------------------------------------------*/
+
+#include "muILaws.H"
+#include "addToRunTimeSelectionTable.H"
+
+#define makeMuILaw(Law)                                                        \
+    defineTemplateTypeNameAndDebugWithName(Law, #Law, 0);                      \
+    addToRunTimeSelectionTable(viscosityModel, Law, dictionary)
+
+namespace Foam
+{
+namespace viscosityModels
+{
+    makeMuILaw(JopMuI);
+    makeMuILaw(daCruzMuI);
+    makeMuILaw(logLinearMuI);
+    makeMuILaw(BarkerGrayMuI);
+}
+}
