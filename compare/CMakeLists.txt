@@ -1,8 +1,11 @@
-# compare: fits of the friction laws to the DEM fields (and DEM against the continuum, to come).
-add_library(rheodrum_compare STATIC src/LeastSquaresFit.cpp src/FrictionFits.cpp)
+# compare: the DEM drum against continuum drums on the same bins, and fits of the friction laws.
+add_library(rheodrum_compare STATIC src/LeastSquaresFit.cpp src/FrictionFits.cpp src/LawCoefficients.cpp
+            src/ContinuumCells.cpp src/BinSampling.cpp src/DemRun.cpp src/DrumMetrics.cpp src/ChangePoint.cpp
+            src/Comparison.cpp src/CompareOutput.cpp)
 target_include_directories(rheodrum_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/continuum/muI)
-target_link_libraries(rheodrum_compare PUBLIC rheodrum_dem Eigen3::Eigen)
+target_link_libraries(rheodrum_compare PUBLIC rheodrum_dem Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
 
 add_executable(compare src/main.cpp)
 target_link_libraries(compare PRIVATE rheodrum_compare CLI11::CLI11)
+target_compile_definitions(compare PRIVATE RHEODRUM_COMPARE_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python")
 install(TARGETS compare RUNTIME DESTINATION bin)

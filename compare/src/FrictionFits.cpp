@@ -8,6 +8,7 @@
 
 #include "MuILaws.hpp"
 #include "Hdf5File.hpp"
+#include "JsonText.hpp"
 
 namespace rheodrum {
 
@@ -112,22 +113,10 @@ FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, bo
 }
 
 namespace {
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-std::string escaped(const std::string& t) {
-  std::string out;
-  for (const char c : t) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
+std::string num(double v) { return json_number(v); }
 void json_fit(std::ostringstream& o, const LawFit& l) {
   if (!l.ok()) {
-    o << "{\"error\": \"" << escaped(l.error) << "\"}";
+    o << "{\"error\": " << json_string(l.error) << "}";
     return;
   }
   const FitModel& m = l.model;

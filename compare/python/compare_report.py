@@ -1,0 +1,227 @@
+#!/usr/bin/python3
+"""Figures and compare.html for a `compare dem.h5 CASE...` report directory (reads its compare.h5
+and metrics.json; writes the PNGs and compare.html there).
+
+    compare_report.py REPORT_DIR
+"""
+import html
+import json
+import os
+import sys
+
+import h5py
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import TwoSlopeNorm  # noqa: E402
+
+REGION_NAMES = {0: "flowing layer", 1: "rising bed", 2: "creeping zone"}
+
+
+def drum_axes(ax, R):
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.plot(R * np.cos(t), R * np.sin(t), "k-", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.02 * R, 1.02 * R)
+    ax.set_ylim(-1.02 * R, 1.02 * R)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def speed_maps(f, cases, vw, R, xe, ye, out):
+    n = len(cases)
+    fig, axes = plt.subplots(n, 3, figsize=(11, 3.6 * n), squeeze=False)
+    xc, yc = 0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1])
+    X, Y = np.meshgrid(xc, yc)
+    v = f["dem/v"][:]
+    dem_bed = f["dem/valid"][:] == 1
+    for row, name in enumerate(cases):
+        g = f[f"cases/{name}"]
+        U = g["U"][:]
+        bed = g["alpha"][:] >= 0.5
+        err = g["error"][:]
+        panels = [(np.where(dem_bed, np.hypot(v[..., 0], v[..., 1]) / vw, np.nan), v, "DEM |v| / ΩR", "viridis", None),
+                  (np.where(bed, np.hypot(U[..., 0], U[..., 1]) / vw, np.nan), U, f"{name}: |U| / ΩR", "viridis", None),
+                  (err, None, f"{name}: |U − v| / ΩR", "magma", None)]
+        vmax = np.nanmax([np.nanmax(panels[0][0]), np.nanmax(panels[1][0])])
+        for col, (q, vec, title, cmap, _) in enumerate(panels):
+            ax = axes[row, col]
+            m = ax.pcolormesh(xe, ye, q, cmap=cmap, vmin=0, vmax=vmax if col < 2 else None, shading="flat")
+            if vec is not None:
+                ok = np.isfinite(q)
+                ax.quiver(X[ok], Y[ok], vec[..., 0][ok], vec[..., 1][ok], color="w", scale=12 * vw, width=0.003)
+            else:
+                du, dv = g["du"][:], g["dv"][:]
+                ok = np.isfinite(du)
+                ax.quiver(X[ok], Y[ok], du[ok], dv[ok], color="c", scale=3, width=0.003)
+            drum_axes(ax, R)
+            ax.set_title(title, fontsize=9)
+            fig.colorbar(m, ax=ax, shrink=0.8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "velocity_maps.png"), dpi=110)
+    plt.close(fig)
+
+
+def wellposedness_maps(f, cases, R, xe, ye, out):
+    n = len(cases)
+    fig, axes = plt.subplots(n, 3, figsize=(11, 3.6 * n), squeeze=False)
+    region = f["dem/region"][:]
+    for row, name in enumerate(cases):
+        g = f[f"cases/{name}"]
+        law = g.attrs["law"]
+        for col, (q, title) in enumerate([(g["C_dem"][:], f"C(I) of {law} on the DEM's I"),
+                                          (g["C_continuum"][:], f"C(I) of {law} on {name}'s I")]):
+            ax = axes[row, col]
+            lim = np.nanmax(np.abs(q)) if np.isfinite(q).any() else 1
+            m = ax.pcolormesh(xe, ye, q, cmap="RdBu_r", norm=TwoSlopeNorm(0, -lim, lim), shading="flat")
+            ill = np.where(np.isfinite(q), (q > 0).astype(float), np.nan)
+            xc, yc = 0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1])
+            if np.nanmax(ill, initial=0) > 0:
+                ax.contour(xc, yc, np.nan_to_num(ill), levels=[0.5], colors="k", linewidths=1.2)
+            drum_axes(ax, R)
+            ax.set_title(title + " (ill-posed outlined)", fontsize=8)
+            fig.colorbar(m, ax=ax, shrink=0.8)
+        ax = axes[row, 2]
+        r = np.where(region >= 0, region, np.nan).astype(float)
+        ax.pcolormesh(xe, ye, r, cmap=matplotlib.colors.ListedColormap(["tab:orange", "tab:blue", "tab:green"]),
+                      vmin=-0.5, vmax=2.5, shading="flat")
+        drum_axes(ax, R)
+        ax.set_title("regions (DEM): orange flowing, blue rising, green creeping", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "wellposedness_maps.png"), dpi=110)
+    plt.close(fig)
+
+
+def error_against_I(f, cases, metrics, out):
+    n = len(cases)
+    fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 4), squeeze=False)
+    I = f["dem/I"][:]
+    for k, name in enumerate(cases):
+        g = f[f"cases/{name}"]
+        e, C = g["error"][:], g["C_dem"][:]
+        ok = np.isfinite(e) & (I > 0)
+        ax = axes[0, k]
+        lim = np.nanmax(np.abs(C[ok])) if ok.any() else 1
+        s = ax.scatter(I[ok], e[ok], c=C[ok], cmap="RdBu_r", norm=TwoSlopeNorm(0, -lim, lim), s=14, edgecolors="k",
+                       linewidths=0.3)
+        cp = metrics["cases"][k]["error_rise_below_I"]
+        med = cp["binned_medians"]
+        ax.plot([m["I_median"] for m in med], [m["error_median"] for m in med], "k-o", ms=3, label="binned median")
+        if cp["I_star"]:
+            ax.axvline(cp["I_star"], color="k", ls="--", label=f"I* = {cp['I_star']:.3g}")
+            if cp["I_star_16"]:
+                ax.axvspan(cp["I_star_16"], cp["I_star_84"], color="0.85", zorder=0)
+        ax.set_xscale("log")
+        ax.set_xlabel("I (DEM)")
+        ax.set_ylabel("|U − v| / ΩR")
+        ax.set_title(f"{name} ({g.attrs['law']})", fontsize=9)
+        ax.legend(fontsize=7)
+        fig.colorbar(s, ax=ax, label="C(I_DEM)  (> 0 ill-posed)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "error_vs_I.png"), dpi=110)
+    plt.close(fig)
+
+
+def centre_line(f, cases, vw, out):
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    for label, group, style in [("DEM", "dem", "k-")] + [(n, f"cases/{n}", None) for n in cases]:
+        p = f[f"{group}/centre_line"][:]
+        depth, occ, u = p[:, 1], p[:, 2], p[:, 3]
+        ok = np.isfinite(depth) & np.isfinite(u) & (occ >= 0.5)
+        args = [style] if style else []
+        ax.plot(u[ok] / vw, 1000 * depth[ok], *args, label=label, lw=2 if label == "DEM" else 1.2)
+    ax.axvline(0, color="0.6", lw=0.8)
+    ax.invert_yaxis()
+    ax.set_xlabel("velocity along the surface, down-slope, / ΩR")
+    ax.set_ylabel("depth below the free surface [mm]")
+    ax.set_title("line through the drum centre, normal to the free surface", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "centre_line_profiles.png"), dpi=110)
+    plt.close(fig)
+
+
+def table(rows, header):
+    h = "".join(f"<th>{html.escape(c)}</th>" for c in header)
+    b = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows)
+    return f"<table><tr>{h}</tr>{b}</table>"
+
+
+def fmt(v, spec=".3g"):
+    return "—" if v is None else format(v, spec)
+
+
+def write_html(metrics, out):
+    dem = metrics["dem"]
+    vw = dem["wall_speed_m_s"]
+
+    def drum_row(label, d):
+        return [html.escape(label), fmt(d["angle_of_repose_deg"], ".1f"), fmt(d["surface_velocity_m_s"] and d["surface_velocity_m_s"] / vw, ".2f"),
+                fmt(d["flowing_layer_thickness_m"] and 1000 * d["flowing_layer_thickness_m"], ".1f"),
+                fmt(d["equilibrium_surface_depth_m"] and 1000 * d["equilibrium_surface_depth_m"], ".1f")]
+    drum = [drum_row(f"DEM {dem['run']}", dem["drum"])] + [drum_row(c["name"], c["drum"]) for c in metrics["cases"]]
+    err, ill = [], []
+    for c in metrics["cases"]:
+        ve, wp = c["velocity_error"], c["velocity_error_by_wellposedness"]["on_dem_I"]
+        cp = c["error_rise_below_I"]
+        rise = (f"{fmt(cp['I_star'])} [{fmt(cp['I_star_16'])}, {fmt(cp['I_star_84'])}]" if cp["I_star"]
+                else f"none ({fmt(100 * (cp['resamples_with_a_rise'] or 0), '.0f')} % of resamples show one)")
+        err.append([html.escape(c["name"]), html.escape(c["law"]), html.escape(c["regularisation"])]
+                   + [f"{fmt(ve[r]['median'])} / {fmt(ve[r]['rms'])} ({ve[r]['n']})" for r in ("bed", "flowing", "rising", "creeping")]
+                   + [f"{fmt(wp['wellposed']['median'])} ({wp['wellposed']['n']})", f"{fmt(wp['illposed']['median'])} ({wp['illposed']['n']})", rise])
+        for law, fr in c["illposed_fraction"].items():
+            ill.append([html.escape(c["name"]), html.escape(law), fmt(fr["dem_bed"] and 100 * fr["dem_bed"], ".1f"),
+                        fmt(fr["continuum_bed_unregularised"] and 100 * fr["continuum_bed_unregularised"], ".1f")])
+    page = f"""<!doctype html><html><head><meta charset="utf-8"><title>DEM against continuum: {html.escape(dem['run'])}</title>
+<style>body{{font-family:sans-serif;max-width:1200px;margin:auto}} table{{border-collapse:collapse;margin:1em 0}}
+td,th{{border:1px solid #bbb;padding:3px 8px;font-size:90%}} img{{max-width:100%}}</style></head><body>
+<h1>DEM against continuum μ(I): {html.escape(dem['run'])} ({dem['rpm']:g} rpm)</h1>
+<p>DEM fields from <code>{html.escape(dem['file'])}</code>; continuum fields averaged over their last write times and
+sampled onto the DEM's {dem['bin_size_m'] * 1000:g} mm bins (exact cell–bin overlap, granular-volume weighted).
+Velocity errors are |U − v| normalised by the wall speed ΩR = {vw:.3f} m/s. Regions: {html.escape(metrics['regions']['definition'])}.</p>
+<h2>Drum-scale measures</h2>
+{table(drum, ["flow", "angle of repose [°]", "surface velocity / ΩR", "flowing layer [mm]", "equilibrium surface depth [mm]"])}
+<img src="centre_line_profiles.png">
+<h2>Velocity error</h2>
+<p>median / rms of |U − v| / ΩR (number of bins); split by the sign of C(I) of the case's law on the DEM's I; the I below
+which the error rises (hinge fit, 16–84 % bootstrap interval).</p>
+{table(err, ["case", "law", "regularisation", "bed", "flowing", "rising", "creeping", "well-posed", "ill-posed", "error rises below I"])}
+<img src="velocity_maps.png">
+<img src="error_vs_I.png">
+<h2>Where the equations are ill-posed</h2>
+<p>Fraction of the bed with C(I) &gt; 0: on the DEM's I (valid bins), and on the continuum's I where no regularisation
+is active (the cap makes the material Newtonian there, hence well-posed).</p>
+{table(ill, ["case", "law (its coefficients)", "DEM bed [%]", "continuum bed, unregularised [%]"])}
+<img src="wellposedness_maps.png">
+<p>Numbers: <a href="metrics.json">metrics.json</a>; per-bin table: <a href="compare.h5">compare.h5</a>.</p>
+</body></html>
+"""
+    tmp = os.path.join(out, "compare.html.tmp")
+    with open(tmp, "w") as fh:
+        fh.write(page)
+    os.replace(tmp, os.path.join(out, "compare.html"))
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    out = sys.argv[1]
+    with open(os.path.join(out, "metrics.json")) as fh:
+        metrics = json.load(fh)
+    with h5py.File(os.path.join(out, "compare.h5"), "r") as f:
+        cases = list(f["cases"])
+        cases = [c["name"] for c in metrics["cases"] if c["name"] in cases]
+        vw, R = f.attrs["wall_speed"], f.attrs["drum_radius"]
+        xe, ye = f["grid/x_edges"][:].ravel(), f["grid/y_edges"][:].ravel()
+        speed_maps(f, cases, vw, R, xe, ye, out)
+        wellposedness_maps(f, cases, R, xe, ye, out)
+        error_against_I(f, cases, metrics, out)
+        centre_line(f, cases, vw, out)
+    write_html(metrics, out)
+    print(f"written: {out}/compare.html", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,173 @@
+#include "CompareOutput.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "Hdf5File.hpp"
+#include "JsonText.hpp"
+#include "SnapshotWriter.hpp"
+
+namespace rheodrum {
+
+namespace {
+using std::string;
+
+string stats_json(const ErrorStats& s) {
+  return "{\"n\": " + std::to_string(s.n) + ", \"mean\": " + json_number(s.mean) + ", \"median\": " +
+         json_number(s.median) + ", \"rms\": " + json_number(s.rms) + ", \"p90\": " + json_number(s.p90) + "}";
+}
+
+string metrics_object(const DrumMetrics& m) {
+  std::ostringstream o;
+  o << "{\"angle_of_repose_deg\": " << json_number(m.angle_deg) << ", \"surface_slope\": " << json_number(m.slope)
+    << ", \"surface_intercept_m\": " << json_number(m.intercept) << ", \"surface_on_centre_line_m\": "
+    << json_number(m.surface_s) << ", \"surface_velocity_m_s\": " << json_number(m.surface_velocity)
+    << ", \"flowing_layer_thickness_m\": " << json_number(m.layer_thickness)
+    << ", \"equilibrium_surface_depth_m\": " << json_number(m.equilibrium_depth) << "}";
+  return o.str();
+}
+
+string change_point_json(const ChangePoint& c, const std::vector<BinnedMedian>& med) {
+  std::ostringstream o;
+  o << "{\"method\": \"hinge fit of error against log10 I, bootstrap over bins\", \"bins\": " << c.n
+    << ", \"I_star\": " << json_number(c.I_star) << ", \"I_star_16\": " << json_number(c.I_star_lo)
+    << ", \"I_star_84\": " << json_number(c.I_star_hi) << ", \"log10_I_star_sd\": " << json_number(c.log10_sd)
+    << ", \"resamples_with_a_rise\": " << json_number(c.rise_fraction) << ", \"plateau\": " << json_number(c.plateau) << ", \"rise_per_decade\": " << json_number(c.rise_per_decade)
+    << ", \"binned_medians\": [";
+  for (std::size_t k = 0; k < med.size(); ++k)
+    o << (k ? ", " : "") << "{\"I_lo\": " << json_number(med[k].I_lo) << ", \"I_hi\": " << json_number(med[k].I_hi)
+      << ", \"I_median\": " << json_number(med[k].I_median) << ", \"error_median\": " << json_number(med[k].e_median)
+      << ", \"error_q25\": " << json_number(med[k].e_q25) << ", \"error_q75\": " << json_number(med[k].e_q75)
+      << ", \"n\": " << med[k].n << "}";
+  o << "]}";
+  return o.str();
+}
+
+void write_profile(Hdf5File& f, const string& group, const DrumMetrics& m) {
+  std::vector<double> t;
+  for (const ProfilePoint& p : m.profile) t.insert(t.end(), {p.s, p.depth, p.occupancy, p.u_down, p.u_down_drum});
+  f.write(group + "/centre_line", t, m.profile.size(), 5);
+  f.attribute(group + "/centre_line", "columns", string("s depth occupancy u_down u_down_drum_frame"));
+  std::vector<double> sx = m.surface_x, sy = m.surface_y, line;
+  for (std::size_t k = 0; k < sx.size(); ++k) line.insert(line.end(), {sx[k], sy[k]});
+  f.write(group + "/surface_points", line, sx.size(), 2);
+  f.attribute(group, "angle_of_repose_deg", m.angle_deg);
+  f.attribute(group, "surface_slope", m.slope);
+  f.attribute(group, "surface_intercept", m.intercept);
+  f.attribute(group, "t_down_x", m.t_down[0]);
+  f.attribute(group, "t_down_y", m.t_down[1]);
+}
+}  // namespace
+
+string metrics_json(const Comparison& c, const string& dem_h5) {
+  std::ostringstream o;
+  const DemRun& d = c.dem;
+  o << "{\n  \"format\": \"rheodrum-compare\",\n  \"dem\": {\"file\": " << json_string(dem_h5)
+    << ", \"run\": " << json_string(d.name) << ", \"rpm\": " << json_number(d.rpm)
+    << ", \"wall_speed_m_s\": " << json_number(d.wall_speed()) << ", \"bin_size_m\": "
+    << json_number(d.grid.x_edges[1] - d.grid.x_edges[0]) << ",\n          \"drum\": " << metrics_object(c.dem_metrics)
+    << ",\n          \"bins_per_region\": {";
+  for (int r : {kFlowing, kRising, kCreeping}) {
+    std::size_t n = 0;
+    for (int x : c.region) n += x == r;
+    o << (r ? ", " : "") << json_string(region_name(r)) << ": " << n;
+  }
+  o << "}},\n  \"regions\": {\"definition\": \"s = |v_DEM - Omega e_z x r| / (Omega R): rising bed s < "
+    << json_number(c.options.rigid_tol) << "; flowing layer s >= that and moving down-slope; creeping zone the rest\"},\n"
+    << "  \"errors_normalised_by\": \"wall speed Omega R\",\n  \"cases\": [\n";
+  for (std::size_t q = 0; q < c.cases.size(); ++q) {
+    const CaseComparison& k = c.cases[q];
+    o << "    {\"name\": " << json_string(k.name) << ", \"case\": " << json_string(k.case_dir)
+      << ", \"law\": " << json_string(k.law) << ", \"regularisation\": " << json_string(k.regularisation)
+      << ", \"times_averaged\": [";
+    for (std::size_t t = 0; t < k.times.size(); ++t) o << (t ? ", " : "") << json_number(k.times[t]);
+    o << "],\n     \"granular_volume\": {\"cells_m3\": " << json_number(k.granular_volume_cells)
+      << ", \"bins_m3\": " << json_number(k.granular_volume_bins) << "},\n     \"dem_bed_bins_without_continuum_bed\": "
+      << k.dem_bed_without_continuum << ",\n     \"drum\": " << metrics_object(k.metrics)
+      << ",\n     \"velocity_error\": {";
+    bool first = true;
+    for (const auto& [name, s] : k.by_region) o << (first ? "" : ", ") << json_string(name) << ": " << stats_json(s), first = false;
+    o << "},\n     \"velocity_error_by_wellposedness\": {\"on_dem_I\": {\"wellposed\": " << stats_json(k.wellposed)
+      << ", \"illposed\": " << stats_json(k.illposed) << "}, \"on_continuum_I\": {\"wellposed\": "
+      << stats_json(k.wellposed_continuum) << ", \"illposed\": " << stats_json(k.illposed_continuum) << "}},\n"
+      << "     \"error_rise_below_I\": " << change_point_json(k.change_point, k.medians)
+      << ",\n     \"illposed_fraction\": {";
+    for (std::size_t l = 0; l < k.laws.size(); ++l)
+      o << (l ? ", " : "") << json_string(k.laws[l].law) << ": {\"dem_bed\": " << json_number(k.laws[l].dem_fraction)
+        << ", \"continuum_bed_unregularised\": " << json_number(k.laws[l].continuum_fraction) << "}";
+    o << "}}" << (q + 1 < c.cases.size() ? ",\n" : "\n");
+  }
+  o << "  ]\n}\n";
+  return o.str();
+}
+
+void write_compare_h5(const Comparison& c, const string& path) {
+  const DemRun& d = c.dem;
+  const std::size_t ny = d.grid.ny(), nx = d.grid.nx();
+  {
+    Hdf5File f = Hdf5File::create(path + ".tmp");
+    f.attribute("/", "format", string("rheodrum-compare"));
+    f.attribute("/", "dem_run", d.name);
+    f.attribute("/", "wall_speed", d.wall_speed());
+    f.attribute("/", "omega", d.omega);
+    f.attribute("/", "drum_radius", d.drum_radius);
+    f.create_group("grid");
+    f.write("grid/x_edges", d.grid.x_edges, d.grid.x_edges.size(), 1);
+    f.write("grid/y_edges", d.grid.y_edges, d.grid.y_edges.size(), 1);
+    f.create_group("dem");
+    std::vector<double> region(c.region.begin(), c.region.end()), valid(d.valid.begin(), d.valid.end());
+    f.write("dem/region", region, {ny, nx});
+    f.attribute("dem/region", "values", string("-1 outside the valid bed, 0 flowing layer, 1 rising bed, 2 creeping zone"));
+    f.write("dem/valid", valid, {ny, nx});
+    f.write("dem/v", d.v, {ny, nx, 3});
+    f.write("dem/phi", d.phi, {ny, nx});
+    for (const auto& [name, v] : {std::pair<string, const std::vector<double>*>{"p", &d.p}, {"I", &d.I}, {"mu", &d.mu},
+                                  {"gamma_dot", &d.gamma_dot}})
+      f.write("dem/" + name, *v, {ny, nx});
+    write_profile(f, "dem", c.dem_metrics);
+    f.create_group("cases");
+    for (const CaseComparison& k : c.cases) {
+      const string g = "cases/" + k.name;
+      f.create_group(g);
+      f.attribute(g, "law", k.law);
+      f.attribute(g, "regularisation", k.regularisation);
+      f.attribute(g, "case", k.case_dir);
+      f.write(g + "/U", k.bins.U, {ny, nx, 3});
+      const std::pair<string, const std::vector<double>*> fields[] = {
+          {"alpha", &k.bins.alpha}, {"p", &k.bins.p}, {"I", &k.bins.I}, {"mu", &k.bins.mu},
+          {"gamma_dot", &k.bins.gamma_dot}, {"regularised", &k.bins.regularised}, {"error", &k.error},
+          {"du", &k.du}, {"dv", &k.dv}, {"speed_error", &k.speed_error}, {"C_dem", &k.C_dem},
+          {"C_continuum", &k.C_continuum}};
+      for (const auto& [name, v] : fields) f.write(g + "/" + name, *v, {ny, nx});
+      std::vector<double> cmp(k.compared.begin(), k.compared.end());
+      f.write(g + "/compared", cmp, {ny, nx});
+      write_profile(f, g, k.metrics);
+    }
+  }
+  commit_file(path + ".tmp", path);
+}
+
+string compare_summary(const Comparison& c) {
+  std::ostringstream o;
+  char line[512];
+  const DrumMetrics& m = c.dem_metrics;
+  std::snprintf(line, sizeof line, "%-22s %-14s %8s %9s %9s %9s %9s %9s %9s\n", "flow", "regularisation", "angle",
+                "u_surf/ΩR", "layer/mm", "err bed", "err well", "err ill", "I*");
+  o << line;
+  const double vw = c.dem.wall_speed();
+  std::snprintf(line, sizeof line, "%-22s %-14s %7.1f° %9.2f %9.1f\n", ("DEM " + c.dem.name).c_str(), "", m.angle_deg,
+                m.surface_velocity / vw, 1e3 * m.layer_thickness);
+  o << line;
+  for (const CaseComparison& k : c.cases) {
+    std::snprintf(line, sizeof line, "%-22s %-14s %7.1f° %9.2f %9.1f %9.3f %9.3f %9.3f %9.3g\n", k.name.c_str(),
+                  k.regularisation.c_str(), k.metrics.angle_deg, k.metrics.surface_velocity / vw,
+                  1e3 * k.metrics.layer_thickness, k.by_region.at("bed").median, k.wellposed.median, k.illposed.median,
+                  k.change_point.I_star);
+    o << line;
+  }
+  o << "(errors: median |U - v| / ΩR over the bins compared; well/ill: C(I_DEM) of the case's law < 0 / > 0;\n"
+       " I*: below it the error rises, hinge fit)\n";
+  return o.str();
+}
+
+}  // namespace rheodrum

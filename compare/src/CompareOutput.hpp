@@ -1,0 +1,14 @@
+#pragma once
+// What `compare dem.h5 foam/...` writes: metrics.json (the numbers) and compare.h5 (the per-bin
+// table of both flows, for the figures and for anyone's own analysis).
+#include <string>
+
+#include "Comparison.hpp"
+
+namespace rheodrum {
+
+std::string metrics_json(const Comparison& c, const std::string& dem_h5);
+void write_compare_h5(const Comparison& c, const std::string& path);  // write, then rename
+std::string compare_summary(const Comparison& c);                     // the lines printed
+
+}  // namespace rheodrum

@@ -1,0 +1,143 @@
+#include "Comparison.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "LawCoefficients.hpp"
+
+namespace rheodrum {
+
+const char* region_name(int r) {
+  switch (r) {
+    case kFlowing: return "flowing";
+    case kRising: return "rising";
+    case kCreeping: return "creeping";
+    default: return "outside";
+  }
+}
+
+ErrorStats error_stats(const std::vector<double>& e) {
+  std::vector<double> v;
+  for (double x : e)
+    if (std::isfinite(x)) v.push_back(x);
+  ErrorStats s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  double sum = 0, sq = 0;
+  for (double x : v) sum += x, sq += x * x;
+  s.mean = sum / static_cast<double>(v.size());
+  s.rms = std::sqrt(sq / static_cast<double>(v.size()));
+  s.median = quantile(v, 0.5);
+  s.p90 = quantile(v, 0.9);
+  return s;
+}
+
+namespace {
+BinnedFlow dem_flow(const DemRun& d) {
+  BinnedFlow f{&d.grid, {}, d.v, d.omega, d.drum_radius};
+  for (double phi : d.phi) f.occupancy.push_back(phi / d.bed_packing_fraction);
+  return f;
+}
+
+std::vector<int> classify(const DemRun& d, const DrumMetrics& m, double rigid_tol) {
+  std::vector<int> r(d.grid.size(), kOutside);
+  const double vw = d.wall_speed();
+  for (std::size_t j = 0; j < d.grid.ny(); ++j)
+    for (std::size_t i = 0; i < d.grid.nx(); ++i) {
+      const std::size_t b = j * d.grid.nx() + i;
+      if (d.valid[b] != 1) continue;
+      const double x = d.grid.x(i), y = d.grid.y(j);
+      const double* v = &d.v[3 * b];
+      const double s = std::hypot(v[0] + d.omega * y, v[1] - d.omega * x) / vw;
+      const double down = v[0] * m.t_down[0] + v[1] * m.t_down[1];
+      r[b] = s < rigid_tol ? kRising : (down > 0 ? kFlowing : kCreeping);
+    }
+  return r;
+}
+
+std::vector<double> select(const std::vector<double>& e, const std::vector<int>& keep) {
+  std::vector<double> out;
+  for (std::size_t b = 0; b < e.size(); ++b)
+    if (keep[b]) out.push_back(e[b]);
+  return out;
+}
+
+CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
+  const DemRun& d = c.dem;
+  const std::size_t nb = d.grid.size();
+  CaseComparison k;
+  k.name = cells.name, k.case_dir = cells.case_dir, k.law = cells.law, k.regularisation = cells.regularisation;
+  k.times = cells.times;
+  k.bins = sample_onto_bins(cells, d.grid);
+  k.granular_volume_cells = granular_volume(cells);
+  for (double v : k.bins.granular_volume) k.granular_volume_bins += v;
+  const auto own = cells.coefficients.find(cells.law);
+  if (own == cells.coefficients.end())
+    throw std::runtime_error(cells.case_dir + ": constant/muICoefficients has no " + cells.law + "Coeffs (the case's law)");
+  const RuntimeLaw law = make_law(cells.law, own->second);
+  const double vw = d.wall_speed();
+  k.compared.assign(nb, 0);
+  for (auto* v : {&k.du, &k.dv, &k.error, &k.speed_error, &k.C_dem, &k.C_continuum}) v->assign(nb, NAN);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const bool dem_bed = d.valid[b] == 1, foam_bed = k.bins.alpha[b] >= c.options.bed_alpha;
+    if (dem_bed && !foam_bed) ++k.dem_bed_without_continuum;
+    if (dem_bed && d.I[b] > 0) k.C_dem[b] = law.wellposedness(d.I[b]);
+    if (foam_bed && k.bins.I[b] > 0) k.C_continuum[b] = law.wellposedness(k.bins.I[b]);
+    if (!(dem_bed && foam_bed)) continue;
+    k.compared[b] = 1;
+    const double* v = &d.v[3 * b];
+    const double* U = &k.bins.U[3 * b];
+    k.du[b] = (U[0] - v[0]) / vw;
+    k.dv[b] = (U[1] - v[1]) / vw;
+    k.error[b] = std::hypot(k.du[b], k.dv[b]);
+    k.speed_error[b] = (std::hypot(U[0], U[1]) - std::hypot(v[0], v[1])) / vw;
+  }
+  k.by_region["bed"] = error_stats(select(k.error, k.compared));
+  for (int r : {kFlowing, kRising, kCreeping}) {
+    std::vector<int> in(nb);
+    for (std::size_t b = 0; b < nb; ++b) in[b] = k.compared[b] && c.region[b] == r;
+    k.by_region[region_name(r)] = error_stats(select(k.error, in));
+  }
+  auto split = [&](const std::vector<double>& C, bool ill) {
+    std::vector<int> in(nb);
+    for (std::size_t b = 0; b < nb; ++b) in[b] = k.compared[b] && std::isfinite(C[b]) && ((C[b] > 0) == ill);
+    return error_stats(select(k.error, in));
+  };
+  k.wellposed = split(k.C_dem, false), k.illposed = split(k.C_dem, true);
+  k.wellposed_continuum = split(k.C_continuum, false), k.illposed_continuum = split(k.C_continuum, true);
+  const std::vector<double> I_cmp = select(d.I, k.compared), e_cmp = select(k.error, k.compared);
+  k.change_point = hinge_change_point(I_cmp, e_cmp);
+  k.medians = binned_medians(I_cmp, e_cmp);
+  BinnedFlow flow{&d.grid, k.bins.alpha, k.bins.U, d.omega, d.drum_radius};
+  k.metrics = drum_metrics(flow, c.options.span, c.options.rigid_tol);
+  for (const auto& [name, coeffs] : cells.coefficients) {
+    const RuntimeLaw l = make_law(name, coeffs);
+    LawIllposedness li{name};
+    std::size_t dem_n = 0, dem_ill = 0, foam_n = 0, foam_ill = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (d.valid[b] == 1 && d.I[b] > 0) ++dem_n, dem_ill += l.wellposedness(d.I[b]) > 0;
+      if (k.bins.alpha[b] >= c.options.bed_alpha && k.bins.I[b] > 0)
+        ++foam_n, foam_ill += l.wellposedness(k.bins.I[b]) > 0 && k.bins.regularised[b] < 0.5;
+    }
+    if (dem_n) li.dem_fraction = static_cast<double>(dem_ill) / static_cast<double>(dem_n);
+    if (foam_n) li.continuum_fraction = static_cast<double>(foam_ill) / static_cast<double>(foam_n);
+    k.laws.push_back(li);
+  }
+  return k;
+}
+}  // namespace
+
+Comparison compare_runs(DemRun dem, const std::vector<ContinuumCells>& cases, const CompareOptions& o) {
+  Comparison c;
+  c.dem = std::move(dem);
+  c.options = o;
+  c.dem_metrics = drum_metrics(dem_flow(c.dem), o.span, o.rigid_tol);
+  c.region = classify(c.dem, c.dem_metrics, o.rigid_tol);
+  for (const ContinuumCells& cells : cases) {
+    check_same_drum(c.dem, cells);
+    c.cases.push_back(compare_case(c, cells));
+  }
+  return c;
+}
+
+}  // namespace rheodrum

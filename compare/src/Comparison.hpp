@@ -1,0 +1,71 @@
+#pragma once
+// The DEM drum against continuum drums on the DEM's bins (SPEC §7): per-bin errors, regions,
+// well-posedness of each law on both flows, drum-scale measures, and where the error rises with I.
+#include <map>
+#include <string>
+#include <cmath>
+#include <vector>
+
+#include "BinSampling.hpp"
+#include "ChangePoint.hpp"
+#include "ContinuumCells.hpp"
+#include "DemRun.hpp"
+#include "DrumMetrics.hpp"
+
+namespace rheodrum {
+
+// Regions from the DEM velocity (see docs/compare.md): with s = |v − Ω e_z × r| / ΩR,
+// rising bed: s < rigid_tol (moves with the drum); flowing layer: s ≥ rigid_tol and moving
+// down-slope; creeping zone: s ≥ rigid_tol and not moving down-slope (slipping against the drum,
+// at the bottom and under the layer).
+enum Region : int { kOutside = -1, kFlowing = 0, kRising = 1, kCreeping = 2 };
+const char* region_name(int r);
+
+struct CompareOptions {
+  double rigid_tol = 0.1;  // drum-frame speed / ΩR below which the bed moves with the drum
+  double span = 0.6;       // free-surface line fitted over |x| < span·R
+  double bed_alpha = 0.5;  // continuum bins with α ≥ this are bed
+};
+
+struct ErrorStats {
+  std::size_t n = 0;
+  double mean = NAN, median = NAN, rms = NAN, p90 = NAN;
+};
+ErrorStats error_stats(const std::vector<double>& e);
+
+struct LawIllposedness {
+  std::string law;
+  double dem_fraction = NAN;        // of the DEM bed (valid bins) with C(I_DEM) > 0
+  double continuum_fraction = NAN;  // of the continuum bed with C(I) > 0 and no regularisation active
+};
+
+struct CaseComparison {
+  std::string name, case_dir, law, regularisation;
+  std::vector<double> times;
+  SampledContinuum bins;
+  double granular_volume_cells = 0, granular_volume_bins = 0;
+  // Per bin (NaN where not compared): both in the DEM bed and in the continuum bed.
+  std::vector<int> compared;
+  std::vector<double> du, dv, error, speed_error;  // (U − v)/ΩR components, |U − v|/ΩR, (|U| − |v|)/ΩR
+  std::vector<double> C_dem, C_continuum;          // the case's law on the DEM's and the continuum's I
+  std::size_t dem_bed_without_continuum = 0;       // DEM bed bins where the continuum has no bed
+  std::map<std::string, ErrorStats> by_region;     // bed, flowing, rising, creeping
+  ErrorStats wellposed, illposed;                  // split by C of the law on the DEM's I
+  ErrorStats wellposed_continuum, illposed_continuum;
+  ChangePoint change_point;                        // error against the DEM's I
+  std::vector<BinnedMedian> medians;
+  DrumMetrics metrics;
+  std::vector<LawIllposedness> laws;
+};
+
+struct Comparison {
+  DemRun dem;
+  CompareOptions options;
+  DrumMetrics dem_metrics;
+  std::vector<int> region;                      // per bin
+  std::vector<CaseComparison> cases;
+};
+
+Comparison compare_runs(DemRun dem, const std::vector<ContinuumCells>& cases, const CompareOptions& o = {});
+
+}  // namespace rheodrum
