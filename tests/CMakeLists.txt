@@ -19,7 +19,7 @@ include(GoogleTest)
 # (The thread-count test asks for 2 threads explicitly.)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 
-add_executable(compare_tests compare/test_fits.cpp compare/test_figures.cpp)
+add_executable(compare_tests compare/test_fits.cpp compare/test_figures.cpp compare/test_compare.cpp)
 target_link_libraries(compare_tests PRIVATE rheodrum_compare GTest::gtest_main)
 target_include_directories(compare_tests PRIVATE dem)
 target_compile_definitions(compare_tests PRIVATE
@@ -45,4 +45,7 @@ if(RHEODRUM_OPENFOAM_TESTS)
     add_test(NAME continuum.${case} COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/${case}/Allrun)
     set_tests_properties(continuum.${case} PROPERTIES TIMEOUT 900)
   endforeach()
+  # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
+  add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
+  set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)
 endif()

@@ -199,7 +199,7 @@ is active (the cap makes the material Newtonian there, hence well-posed).</p>
 </body></html>
 """
     tmp = os.path.join(out, "compare.html.tmp")
-    with open(tmp, "w") as fh:
+    with open(tmp, "w", encoding="utf-8") as fh:
         fh.write(page)
     os.replace(tmp, os.path.join(out, "compare.html"))
 
@@ -208,7 +208,7 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    with open(os.path.join(out, "metrics.json")) as fh:
+    with open(os.path.join(out, "metrics.json"), encoding="utf-8") as fh:
         metrics = json.load(fh)
     with h5py.File(os.path.join(out, "compare.h5"), "r") as f:
         cases = list(f["cases"])

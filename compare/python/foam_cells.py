@@ -35,13 +35,13 @@ def fail(msg):
 
 def simple_entries(path):
     """`key value;` entries of one of our generated dictionaries (drumDerived, drumProperties)."""
-    text = re.sub(r"//[^\n]*", "", open(path).read())
+    text = re.sub(r"//[^\n]*", "", open(path, encoding="utf-8").read())
     return {k: v.strip().strip('"') for k, v in re.findall(r"^\s*(\w+)\s+([^;{}]+);", text, flags=re.M)}
 
 
 def coefficients(path):
     """The <Law>Coeffs blocks of the case's constant/muICoefficients (literature or fitted)."""
-    text = re.sub(r"//[^\n]*", "", open(path).read())
+    text = re.sub(r"//[^\n]*", "", open(path, encoding="utf-8").read())
     laws = {}
     for law, body in re.findall(r"(\w+)Coeffs\s*\{([^}]*)\}", text):
         if law in LAW_KEYS:
@@ -85,6 +85,29 @@ def convex_hull(p):
     return np.array(lower[:-1] + upper[:-1])
 
 
+def internal_mesh(output):
+    """The internalMesh leaf (or leaves, appended) of the reader's multiblock output."""
+    import vtk
+    leaves = []
+
+    def walk(d):
+        if d is None:
+            return
+        if d.IsA("vtkMultiBlockDataSet"):
+            for i in range(d.GetNumberOfBlocks()):
+                walk(d.GetBlock(i))
+        elif d.IsA("vtkUnstructuredGrid"):
+            leaves.append(d)
+    walk(output)
+    if len(leaves) == 1:
+        return leaves[0]
+    append = vtk.vtkAppendFilter()
+    for leaf in leaves:
+        append.AddInputData(leaf)
+    append.Update()
+    return append.GetOutput()
+
+
 def read_case(case, n_times, d, rho_p, p_min):
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
@@ -92,6 +115,7 @@ def read_case(case, n_times, d, rho_p, p_min):
     r = vtk.vtkPOpenFOAMReader()  # the parallel variant also reads decomposed cases (serially here)
     r.SetFileName(os.path.join(case, "case.foam"))  # the reader needs a name in the case; no file is made
     r.SetCaseType(0 if decomposed else 1)
+    r.SetController(vtk.vtkDummyController())  # one process reads every processor directory
     r.SetCreateCellToPoint(0)
     r.UpdateInformation()
     tv = r.GetTimeValues()
@@ -112,17 +136,13 @@ def read_case(case, n_times, d, rho_p, p_min):
     for t in used:
         r.UpdateTimeStep(t)
         r.Update()
-        mesh = r.GetOutput().GetBlock(0)
-        if decomposed:  # internalMesh of each processor, merged
-            append = vtk.vtkAppendFilter()
-            it = mesh.NewIterator()
-            it.InitTraversal()
-            while not it.IsDoneWithTraversal():
-                append.AddInputData(it.GetCurrentDataObject())
-                it.GoToNextItem()
-            append.Update()
-            mesh = append.GetOutput()
+        mesh = internal_mesh(r.GetOutput())
         cd = mesh.GetCellData()
+        if cd.GetArray("alpha.granular") is None:
+            fail(f"{case}: no granular phase field alpha.granular at t = {t:g} s")
+        lacking = [f for f in FIELDS if cd.GetArray(f) is None]
+        if lacking:
+            fail(f"{case}: t = {t:g} s lacks {', '.join(lacking)} (a run with a rheodrum mu(I) model writes them)")
         alpha = np.clip(vtk_to_numpy(cd.GetArray("alpha.granular")).astype(float), 0, 1)
         if geometry is None:
             geometry = cell_geometry(mesh)

@@ -21,10 +21,15 @@ struct Hinge {
   double x_star, a, b, sse;
 };
 
-// Best hinge over candidate breaks at the 10th–90th percentiles of x.
+// Best hinge over candidate breaks at the 10th–90th percentiles of x, kept only if it explains
+// the data significantly better than a constant: F = (SSE₀ − SSE) / (SSE / (n − 3)) > 9 (a
+// searched break point inflates F; 9 keeps flat noise from showing a rise in most resamples).
 Hinge fit_hinge(const std::vector<double>& x, const std::vector<double>& e) {
   Hinge best{NAN, NAN, NAN, INFINITY};
   const std::size_t n = x.size();
+  const double mean = std::accumulate(e.begin(), e.end(), 0.0) / static_cast<double>(n);
+  double sse0 = 0;
+  for (double v : e) sse0 += (v - mean) * (v - mean);
   for (int c = 0; c <= 40; ++c) {
     const double xs = quantile(x, 0.1 + 0.8 * c / 40.0);
     // Linear least squares in (a, b) with regressor h = max(0, xs − x).
@@ -43,6 +48,8 @@ Hinge fit_hinge(const std::vector<double>& x, const std::vector<double>& e) {
     }
     if (b > 0 && sse < best.sse) best = {xs, a, b, sse};  // only a rise as I falls is a change point
   }
+  if (!(best.sse < INFINITY) || (sse0 - best.sse) / (best.sse / static_cast<double>(n - 3)) <= 9.0)
+    return {NAN, NAN, NAN, INFINITY};
   return best;
 }
 }  // namespace

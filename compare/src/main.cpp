@@ -152,8 +152,15 @@ int main(int argc, char** argv) {
   drumc->add_option("case", drum_case, "OpenFOAM drum case directory")->required();
   drumc->add_option("--times", drum_times, "Average over the last N write times")->check(CLI::PositiveNumber)->capture_default_str();
   drumc->add_option("--bin", drum_bin, "Bin size in bead diameters")->check(CLI::Range(0.5, 20.0))->capture_default_str();
+  // Only the first argument names a subcommand: a case directory called fit or drum is a case.
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (first != "fit" && first != "drum") {
+    app.remove_subcommand(fitc);
+    app.remove_subcommand(drumc);
+    fitc = drumc = nullptr;
+  }
   CLI11_PARSE(app, argc, argv);
-  if (drumc->parsed()) {
+  if (drumc && drumc->parsed()) {
     try {
       return continuum_drum(drum_case, drum_times, drum_bin);
     } catch (const std::exception& e) {
@@ -161,7 +168,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (!fitc->parsed()) {
+  if (!fitc || !fitc->parsed()) {
     if (ca.inputs.empty()) {
       std::printf("%s", app.help().c_str());
       return 2;

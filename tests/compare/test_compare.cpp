@@ -1,0 +1,204 @@
+// compare dem.h5 CASE: the exact cell–bin overlap, the comparison on a synthetic drum (a
+// continuum made of the DEM's own fields gives zero error; an offset in one region is found
+// there only), the geometry refusal and the change-point estimate.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "BinSampling.hpp"
+#include "ChangePoint.hpp"
+#include "Comparison.hpp"
+
+using namespace rheodrum;
+
+namespace {
+double area(const std::vector<double>& xy) {
+  double a = 0;
+  const std::size_t n = xy.size() / 2;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    a += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+  }
+  return 0.5 * a;
+}
+
+BinGrid grid(std::size_t n, double w) {
+  BinGrid g;
+  for (std::size_t k = 0; k <= n; ++k) g.x_edges.push_back((static_cast<double>(k) - 0.5 * static_cast<double>(n)) * w);
+  g.y_edges = g.x_edges;
+  return g;
+}
+
+// A quick drum: R = 0.09 m, 22.1 rpm; the bed below a 30° surface through y0; in it a down-slope
+// flowing layer 3 bins thick over a bed turning with the drum.
+DemRun synthetic_dem() {
+  DemRun d;
+  d.name = "rpm22.1";
+  d.grid = grid(24, 0.0075);
+  d.drum_radius = 0.09, d.bead_diameter = 0.003, d.bead_density = 2500, d.length_z = 0.024;
+  d.rpm = 22.1, d.omega = 2 * M_PI * 22.1 / 60, d.fill = 0.4, d.bed_packing_fraction = 0.6;
+  const std::size_t nb = d.grid.size(), n = d.grid.nx();
+  d.v.assign(3 * nb, NAN);
+  for (auto* q : {&d.phi, &d.p, &d.I, &d.mu, &d.gamma_dot}) q->assign(nb, 0);
+  d.valid.assign(nb, 0);
+  const double slope = std::tan(M_PI / 6), y0 = -0.012, vw = d.omega * d.drum_radius;
+  const double t[2] = {-std::cos(M_PI / 6), -std::sin(M_PI / 6)};  // down-slope
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t b = j * n + i;
+      const double x = d.grid.x(i), y = d.grid.y(j);
+      const double depth = (y0 + slope * x - y) * std::cos(M_PI / 6);
+      if (std::hypot(x, y) > 0.08 || depth < -0.004) continue;
+      d.phi[b] = depth < 0 ? 0.0 : 0.6;  // a bin of air above the surface, for the surface fit
+      if (depth < 0) continue;
+      d.valid[b] = 1;
+      double* v = &d.v[3 * b];
+      v[0] = -d.omega * y, v[1] = d.omega * x, v[2] = 0;  // with the drum
+      if (depth < 0.0225)
+        for (int k = 0; k < 2; ++k) v[k] += 2.0 * vw * (1 - depth / 0.0225) * t[k] + 0.2 * vw * t[k];
+      d.p[b] = 1500 * 9.81 * depth + 1;
+      d.I[b] = 0.3 * std::exp(-depth / 0.01) + 1e-4;
+      d.mu[b] = 0.4;
+      d.gamma_dot[b] = d.I[b] / d.bead_diameter * std::sqrt(d.p[b] / 2500);
+    }
+  return d;
+}
+
+// A continuum whose cells are the DEM's bins, carrying the DEM's own fields.
+ContinuumCells continuum_from(const DemRun& d) {
+  ContinuumCells c;
+  c.name = "synthetic", c.case_dir = "synthetic", c.law = "JopMuI", c.regularisation = "viscosityCap";
+  c.coefficients["JopMuI"] = {{"mu1", 0.38186}, {"mu2", 0.64346}, {"I0", 0.279}};
+  c.drum_radius = d.drum_radius, c.particle_diameter = d.bead_diameter, c.particle_density = d.bead_density;
+  c.omega = d.omega, c.fill = d.fill, c.rpm = d.rpm, c.thickness = 0.006, c.times = {1.0};
+  const std::size_t n = d.grid.nx();
+  c.width = 4;
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t b = j * n + i;
+      const double x0 = d.grid.x_edges[i], x1 = d.grid.x_edges[i + 1], y0 = d.grid.y_edges[j], y1 = d.grid.y_edges[j + 1];
+      c.polygon.insert(c.polygon.end(), {x0, y0, x1, y0, x1, y1, x0, y1});
+      c.hz.push_back(c.thickness);
+      const double a = d.phi[b] / 0.6;
+      c.alpha.push_back(a);
+      for (int k = 0; k < 3; ++k) c.alpha_U.push_back(a * (d.valid[b] ? d.v[3 * b + k] : 0.0));
+      c.alpha_p.push_back(a * d.p[b]), c.alpha_I.push_back(a * d.I[b]), c.alpha_mu.push_back(a * d.mu[b]);
+      c.alpha_C.push_back(0), c.alpha_regularised.push_back(0), c.alpha_gamma_dot.push_back(a * d.gamma_dot[b]);
+      ++c.n;
+    }
+  return c;
+}
+}  // namespace
+
+TEST(Compare, ClippedAreaIsExact) {
+  const std::vector<double> square = {0, 0, 1, 0, 1, 1, 0, 1};
+  EXPECT_NEAR(clipped_area(square.data(), 4, -1, 2, -1, 2), 1.0, 1e-14);    // inside
+  EXPECT_NEAR(clipped_area(square.data(), 4, 0.5, 2, -1, 2), 0.5, 1e-14);   // half
+  EXPECT_NEAR(clipped_area(square.data(), 4, 0.5, 2, 0.5, 2), 0.25, 1e-14); // corner
+  EXPECT_EQ(clipped_area(square.data(), 4, 2, 3, 2, 3), 0.0);               // outside
+  const std::vector<double> diamond = {0, -1, 1, 0, 0, 1, -1, 0};           // area 2, clipped to x > 0
+  EXPECT_NEAR(clipped_area(diamond.data(), 4, 0, 5, -5, 5), 1.0, 1e-14);
+}
+
+TEST(Compare, SamplingConservesGranularVolumeOnAPolarMesh) {
+  // Annular-sector cells (quads through the sector corners) of a disc, with random α: the
+  // granular volume over the bins equals that over the cells.
+  ContinuumCells c;
+  c.width = 4, c.thickness = 0.003;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int r = 0; r < 12; ++r)
+    for (int s = 0; s < 40; ++s) {
+      const double r0 = 0.0075 * r, r1 = 0.0075 * (r + 1), a0 = 2 * M_PI * s / 40, a1 = 2 * M_PI * (s + 1) / 40;
+      const std::vector<double> q = {r0 * std::cos(a0), r0 * std::sin(a0), r1 * std::cos(a0), r1 * std::sin(a0),
+                                     r1 * std::cos(a1), r1 * std::sin(a1), r0 * std::cos(a1), r0 * std::sin(a1)};
+      c.polygon.insert(c.polygon.end(), q.begin(), q.end());
+      c.hz.push_back(c.thickness);
+      const double a = u(rng);
+      c.alpha.push_back(a);
+      c.alpha_U.insert(c.alpha_U.end(), {a, 0, 0});
+      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot})
+        f->push_back(a);
+      ++c.n;
+    }
+  const BinGrid g = grid(25, 0.0075);
+  const SampledContinuum s = sample_onto_bins(c, g);
+  double bins = 0, total_area = 0;
+  for (double v : s.granular_volume) bins += v;
+  for (std::size_t k = 0; k < c.n; ++k)
+    total_area += std::abs(area({c.polygon.begin() + 8 * k, c.polygon.begin() + 8 * (k + 1)}));
+  EXPECT_NEAR(bins, granular_volume(c), 1e-12 * granular_volume(c));
+  EXPECT_GT(total_area, 0.95 * M_PI * 0.09 * 0.09);
+  for (std::size_t b = 0; b < g.size(); ++b)  // U = 1 everywhere there is material: its mean is 1
+    if (s.granular_volume[b] > 0) {
+      EXPECT_NEAR(s.U[3 * b], 1.0, 1e-12);
+    }
+}
+
+TEST(Compare, TheDemsOwnFieldsGiveZeroError) {
+  const DemRun d = synthetic_dem();
+  const Comparison c = compare_runs(d, {continuum_from(d)});
+  const CaseComparison& k = c.cases.at(0);
+  ASSERT_GT(k.by_region.at("bed").n, 100u);
+  EXPECT_LT(k.by_region.at("bed").rms, 1e-12);
+  EXPECT_EQ(k.dem_bed_without_continuum, 0u);
+  EXPECT_NEAR(k.metrics.angle_deg, c.dem_metrics.angle_deg, 1e-9);
+  EXPECT_NEAR(c.dem_metrics.angle_deg, 30.0, 1.0);
+  EXPECT_NEAR(k.metrics.layer_thickness, c.dem_metrics.layer_thickness, 1e-12);
+  for (const char* r : {"flowing", "rising", "creeping"}) EXPECT_GT(k.by_region.at(r).n, 0u) << r;
+}
+
+TEST(Compare, AnOffsetInOneRegionIsFoundThereOnly) {
+  const DemRun d = synthetic_dem();
+  ContinuumCells cells = continuum_from(d);
+  const Comparison clean = compare_runs(d, {cells});
+  const double dv = 0.1 * d.omega * d.drum_radius;
+  for (std::size_t b = 0; b < d.grid.size(); ++b)
+    if (clean.region[b] == kRising) cells.alpha_U[3 * b] += cells.alpha[b] * dv;  // +0.1 ΩR in x
+  const CaseComparison k = compare_runs(d, {cells}).cases.at(0);
+  EXPECT_NEAR(k.by_region.at("rising").median, 0.1, 1e-9);
+  EXPECT_NEAR(k.by_region.at("rising").rms, 0.1, 1e-9);
+  EXPECT_LT(k.by_region.at("flowing").rms, 1e-12);
+  EXPECT_LT(k.by_region.at("creeping").rms, 1e-12);
+}
+
+TEST(Compare, RefusesADifferentDrumNamingBothValues) {
+  const DemRun d = synthetic_dem();
+  ContinuumCells c = continuum_from(d);
+  c.rpm = 14, c.omega = 2 * M_PI * 14 / 60;
+  try {
+    compare_runs(d, {c});
+    FAIL() << "a 14 rpm continuum against a 22.1 rpm DEM was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("drum speed"), std::string::npos) << m;
+    EXPECT_NE(m.find("22.1"), std::string::npos) << m;
+    EXPECT_NE(m.find("14"), std::string::npos) << m;
+  }
+  c = continuum_from(d);
+  c.fill = 0.35;
+  EXPECT_THROW(compare_runs(d, {c}), std::runtime_error);
+}
+
+TEST(Compare, ChangePointOfAHingeIsFound) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> logI(-4, 0);
+  std::normal_distribution<double> noise(0, 0.005);
+  std::vector<double> I, e, flat;
+  for (int k = 0; k < 300; ++k) {
+    const double x = logI(rng);
+    I.push_back(std::pow(10, x));
+    e.push_back(0.05 + 0.1 * std::max(0.0, -2 - x) + noise(rng));  // rises below I = 0.01
+    flat.push_back(0.05 + noise(rng));
+  }
+  const ChangePoint c = hinge_change_point(I, e);
+  EXPECT_NEAR(std::log10(c.I_star), -2, 0.15);
+  EXPECT_LT(c.I_star_lo, c.I_star);
+  EXPECT_GT(c.I_star_hi, c.I_star);
+  EXPECT_NEAR(c.rise_per_decade, 0.1, 0.01);
+  EXPECT_GT(c.rise_fraction, 0.95);
+  const ChangePoint none = hinge_change_point(I, flat);
+  EXPECT_TRUE(std::isnan(none.I_star));  // no rise in a flat error
+  EXPECT_LT(none.rise_fraction, 0.2);
+}
