@@ -125,7 +125,9 @@ void json_fit(std::ostringstream& o, const LawFit& l) {
   for (std::size_t k = 0; k < m.parameters.size(); ++k)
     o << (k ? ", " : "") << "\"" << m.parameters[k] << "\": {\"value\": " << num(f.value[k])
       << ", \"std_error\": " << num(f.std_error[k]) << "}";
-  o << "}, \"rmse\": " << num(f.rmse) << ", \"bins\": " << f.points << "}";
+  const std::string why = continuum_unusable(l);
+  o << "}, \"rmse\": " << num(f.rmse) << ", \"bins\": " << f.points
+    << ", \"continuum\": " << (why.empty() ? std::string("\"usable\"") : json_string(why)) << "}";
 }
 }  // namespace
 
@@ -171,6 +173,15 @@ std::string fits_table(const FitReport& r) {
   return o.str();
 }
 
+std::string continuum_unusable(const LawFit& l) {
+  if (!l.ok()) return l.error;
+  for (int k = 0; k <= 90; ++k) {  // 1e-6 ≤ I ≤ 1e3: the air and the creeping bed reach both ends
+    const double I = std::pow(10.0, -6.0 + k / 10.0), mu = l.model.value(I, l.result.value.data());
+    if (!(mu > 0)) return "mu(I) = " + num(mu) + " <= 0 at I = " + num(I) + ": no continuum can run with it";
+  }
+  return "";
+}
+
 std::string openfoam_fragment(const FitReport& r) {
   std::ostringstream o;
   o << "// mu(I) coefficients fitted to the DEM by `compare fit " << r.source << "` (" << r.sample.I.size()
@@ -179,6 +190,10 @@ std::string openfoam_fragment(const FitReport& r) {
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
     if (!r.laws[k].ok()) {
       o << "// " << dict[k] << ": not fitted (" << r.laws[k].error << ")\n";
+      continue;
+    }
+    if (const std::string why = continuum_unusable(r.laws[k]); !why.empty()) {
+      o << "// " << dict[k] << ": fitted (fits.json) but not written: " << why << "\n";
       continue;
     }
     o << dict[k] << "\n{\n";

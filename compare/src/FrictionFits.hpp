@@ -45,6 +45,8 @@ std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted);
 std::string fits_table(const FitReport& r);
 // The fitted coefficients as OpenFOAM dictionary entries (JopMuICoeffs, daCruzMuICoeffs,
 // logLinearMuICoeffs), ready to #include in a continuum case's transportProperties.
+// Laws a continuum cannot use (μ ≤ 0 somewhere in 1e-6 ≤ I ≤ 1e3) are left out, with the reason.
 std::string openfoam_fragment(const FitReport& r);
+std::string continuum_unusable(const LawFit& l);  // why not, or empty
 
 }  // namespace rheodrum
