@@ -170,7 +170,8 @@ def write_html(metrics, out):
                 else f"none ({fmt(100 * (cp['resamples_with_a_rise'] or 0), '.0f')} % of resamples show one)")
         err.append([html.escape(c["name"]), html.escape(c["law"]), html.escape(c["regularisation"])]
                    + [f"{fmt(ve[r]['median'])} / {fmt(ve[r]['rms'])} ({ve[r]['n']})" for r in ("bed", "flowing", "rising", "creeping")]
-                   + [f"{fmt(wp['wellposed']['median'])} ({wp['wellposed']['n']})", f"{fmt(wp['illposed']['median'])} ({wp['illposed']['n']})", rise])
+                   + [f"{fmt(wp['wellposed']['median'])} ({wp['wellposed']['n']})", f"{fmt(wp['illposed']['median'])} ({wp['illposed']['n']})", rise,
+                      fmt(c["drum_frame_speed_ratio"]["creeping"]["median"], ".2f")])
         for law, fr in c["illposed_fraction"].items():
             ill.append([html.escape(c["name"]), html.escape(law), fmt(fr["dem_bed"] and 100 * fr["dem_bed"], ".1f"),
                         fmt(fr["continuum_bed_unregularised"] and 100 * fr["continuum_bed_unregularised"], ".1f")])
@@ -186,8 +187,9 @@ Velocity errors are |U − v| normalised by the wall speed ΩR = {vw:.3f} m/s. R
 <img src="centre_line_profiles.png">
 <h2>Velocity error</h2>
 <p>median / rms of |U − v| / ΩR (number of bins); split by the sign of C(I) of the case's law on the DEM's I; the I below
-which the error rises (hinge fit, 16–84 % bootstrap interval).</p>
-{table(err, ["case", "law", "regularisation", "bed", "flowing", "rising", "creeping", "well-posed", "ill-posed", "error rises below I"])}
+which the error rises (hinge fit, 16–84 % bootstrap interval); the continuum's speed relative to the drum over the DEM's
+(median over the creeping zone's bins): does it creep as fast as the DEM?</p>
+{table(err, ["case", "law", "regularisation", "bed", "flowing", "rising", "creeping", "well-posed", "ill-posed", "error rises below I", "creep rate / DEM's"])}
 <img src="velocity_maps.png">
 <img src="error_vs_I.png">
 <h2>Where the equations are ill-posed</h2>

@@ -87,6 +87,10 @@ string metrics_json(const Comparison& c, const string& dem_h5) {
       << ",\n     \"velocity_error\": {";
     bool first = true;
     for (const auto& [name, s] : k.by_region) o << (first ? "" : ", ") << json_string(name) << ": " << stats_json(s), first = false;
+    o << "},\n     \"drum_frame_speed_ratio\": {";
+    first = true;
+    for (const auto& [name, s] : k.drum_frame_ratio_by_region)
+      o << (first ? "" : ", ") << json_string(name) << ": " << stats_json(s), first = false;
     o << "},\n     \"velocity_error_by_wellposedness\": {\"on_dem_I\": {\"wellposed\": " << stats_json(k.wellposed)
       << ", \"illposed\": " << stats_json(k.illposed) << "}, \"on_continuum_I\": {\"wellposed\": "
       << stats_json(k.wellposed_continuum) << ", \"illposed\": " << stats_json(k.illposed_continuum) << "}},\n"
@@ -136,7 +140,7 @@ void write_compare_h5(const Comparison& c, const string& path) {
       const std::pair<string, const std::vector<double>*> fields[] = {
           {"alpha", &k.bins.alpha}, {"p", &k.bins.p}, {"I", &k.bins.I}, {"mu", &k.bins.mu},
           {"gamma_dot", &k.bins.gamma_dot}, {"regularised", &k.bins.regularised}, {"error", &k.error},
-          {"du", &k.du}, {"dv", &k.dv}, {"speed_error", &k.speed_error}, {"C_dem", &k.C_dem},
+          {"du", &k.du}, {"dv", &k.dv}, {"drum_frame_speed_ratio", &k.drum_frame_ratio}, {"speed_error", &k.speed_error}, {"C_dem", &k.C_dem},
           {"C_continuum", &k.C_continuum}};
       for (const auto& [name, v] : fields) f.write(g + "/" + name, *v, {ny, nx});
       std::vector<double> cmp(k.compared.begin(), k.compared.end());

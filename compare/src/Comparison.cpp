@@ -77,7 +77,8 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
   const RuntimeLaw law = make_law(cells.law, own->second);
   const double vw = d.wall_speed();
   k.compared.assign(nb, 0);
-  for (auto* v : {&k.du, &k.dv, &k.error, &k.speed_error, &k.C_dem, &k.C_continuum}) v->assign(nb, NAN);
+  for (auto* v : {&k.du, &k.dv, &k.error, &k.speed_error, &k.C_dem, &k.C_continuum, &k.drum_frame_ratio})
+    v->assign(nb, NAN);
   for (std::size_t b = 0; b < nb; ++b) {
     const bool dem_bed = d.valid[b] == 1, foam_bed = k.bins.alpha[b] >= c.options.bed_alpha;
     if (dem_bed && !foam_bed) ++k.dem_bed_without_continuum;
@@ -91,12 +92,17 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     k.dv[b] = (U[1] - v[1]) / vw;
     k.error[b] = std::hypot(k.du[b], k.dv[b]);
     k.speed_error[b] = (std::hypot(U[0], U[1]) - std::hypot(v[0], v[1])) / vw;
+    const double x = d.grid.x(b % d.grid.nx()), y = d.grid.y(b / d.grid.nx());
+    const double dem_rel = std::hypot(v[0] + d.omega * y, v[1] - d.omega * x);
+    if (dem_rel > 0.01 * vw) k.drum_frame_ratio[b] = std::hypot(U[0] + d.omega * y, U[1] - d.omega * x) / dem_rel;
   }
   k.by_region["bed"] = error_stats(select(k.error, k.compared));
+  k.drum_frame_ratio_by_region["bed"] = error_stats(select(k.drum_frame_ratio, k.compared));
   for (int r : {kFlowing, kRising, kCreeping}) {
     std::vector<int> in(nb);
     for (std::size_t b = 0; b < nb; ++b) in[b] = k.compared[b] && c.region[b] == r;
     k.by_region[region_name(r)] = error_stats(select(k.error, in));
+    k.drum_frame_ratio_by_region[region_name(r)] = error_stats(select(k.drum_frame_ratio, in));
   }
   auto split = [&](const std::vector<double>& C, bool ill) {
     std::vector<int> in(nb);

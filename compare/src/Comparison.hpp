@@ -50,6 +50,10 @@ struct CaseComparison {
   std::vector<double> C_dem, C_continuum;          // the case's law on the DEM's and the continuum's I
   std::size_t dem_bed_without_continuum = 0;       // DEM bed bins where the continuum has no bed
   std::map<std::string, ErrorStats> by_region;     // bed, flowing, rising, creeping
+  // |U − Ω e_z × r| / |v − Ω e_z × r| where the DEM moves against the drum (> 0.01 ΩR): does the
+  // continuum creep (and flow) as fast as the DEM, relative to the drum? Per region.
+  std::vector<double> drum_frame_ratio;
+  std::map<std::string, ErrorStats> drum_frame_ratio_by_region;
   ErrorStats wellposed, illposed;                  // split by C of the law on the DEM's I
   ErrorStats wellposed_continuum, illposed_continuum;
   ChangePoint change_point;                        // error against the DEM's I
