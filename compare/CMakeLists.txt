@@ -9,3 +9,15 @@ add_executable(compare src/main.cpp)
 target_link_libraries(compare PRIVATE rheodrum_compare CLI11::CLI11)
 target_compile_definitions(compare PRIVATE RHEODRUM_COMPARE_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python")
 install(TARGETS compare RUNTIME DESTINATION bin)
+
+# stability: numerical growth rates of the linearised mu(I) equations, with PETSc/SLEPc
+# (Debian's libslepc-real-dev; scripts/install-deps installs it).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEPC REQUIRED IMPORTED_TARGET slepc)
+find_package(MPI REQUIRED COMPONENTS C)
+add_library(rheodrum_stability STATIC stability/LinearisedMuI.cpp)
+target_include_directories(rheodrum_stability PUBLIC stability ${PROJECT_SOURCE_DIR}/continuum/muI)
+target_link_libraries(rheodrum_stability PUBLIC PkgConfig::SLEPC MPI::MPI_C)
+add_executable(stability stability/main.cpp)
+target_link_libraries(stability PRIVATE rheodrum_stability rheodrum_compare CLI11::CLI11)
+install(TARGETS stability RUNTIME DESTINATION bin)

@@ -29,6 +29,10 @@ target_compile_definitions(compare_tests PRIVATE
 add_dependencies(compare_tests dem compare)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 
+add_executable(stability_tests compare/test_stability.cpp)
+target_link_libraries(stability_tests PRIVATE rheodrum_stability GTest::gtest_main)
+gtest_discover_tests(stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+
 # The μ(I) header, compiled as C++11 (the standard OpenFOAM v1912's wmake uses).
 add_executable(muI_tests continuum/test_muI.cpp)
 target_include_directories(muI_tests PRIVATE ${PROJECT_SOURCE_DIR}/continuum/muI)

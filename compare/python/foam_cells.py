@@ -10,7 +10,7 @@ cases, polyhedral cells). Debian's C++ VTK (libvtk9-dev) would do the same but b
 packages, among them a JDK, GDAL, Qt and an MPI build of HDF5 that would displace the serial
 one the DEM links; the Python module needs 34.
 
-Time averages are of α and of α·q for each granular quantity q (U, p, I, μ, C, regularised, |γ̇|), so
+Time averages are of α and of α·q for each granular quantity q (U, |U|², p, I, μ, C, regularised, |γ̇|), so
 that `compare` can form granular-volume-weighted bin means Σ w α q / Σ w α.
 """
 import argparse
@@ -150,6 +150,7 @@ def read_case(case, n_times, d, rho_p, p_min):
         values = {name: vtk_to_numpy(cd.GetArray(foam)).astype(float) for foam, name in FIELDS.items()}
         # |γ̇| as the model had it: I = |γ̇| d sqrt(ρ_p / max(p, p_min))
         values["gamma_dot"] = values["I"] * np.sqrt(np.maximum(values["p"], p_min) / rho_p) / d
+        values["U2"] = (values["U"] ** 2).sum(axis=1)  # for the velocity fluctuation over the times
         for name, q in values.items():
             aq = alpha[:, None] * q if q.ndim == 2 else alpha * q
             sums["alpha_" + name] = sums.get("alpha_" + name, 0) + aq

@@ -63,9 +63,9 @@ double granular_volume(const ContinuumCells& c) {
 SampledContinuum sample_onto_bins(const ContinuumCells& c, const BinGrid& g) {
   const std::size_t nb = g.size(), nx = g.nx();
   SampledContinuum s;
-  std::vector<double>* scalars[] = {&s.p, &s.I, &s.mu, &s.C, &s.regularised, &s.gamma_dot};
+  std::vector<double>* scalars[] = {&s.p, &s.I, &s.mu, &s.C, &s.regularised, &s.gamma_dot, &s.velocity_variance};
   const std::vector<double>* sources[] = {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised,
-                                          &c.alpha_gamma_dot};
+                                          &c.alpha_gamma_dot, &c.alpha_velocity_variance};
   s.alpha.assign(nb, 0);
   s.granular_volume.assign(nb, 0);
   s.U.assign(3 * nb, 0);

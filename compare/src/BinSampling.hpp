@@ -29,6 +29,7 @@ struct SampledContinuum {
   std::vector<double> granular_volume;  // Σ w α [m³]
   std::vector<double> U;                // 3 per bin
   std::vector<double> p, I, mu, C, regularised, gamma_dot;
+  std::vector<double> velocity_variance;  // granular mean of the cells' velocity variance in time [m²/s²]
 };
 
 SampledContinuum sample_onto_bins(const ContinuumCells& c, const BinGrid& g);

@@ -140,6 +140,7 @@ void write_compare_h5(const Comparison& c, const string& path) {
       const std::pair<string, const std::vector<double>*> fields[] = {
           {"alpha", &k.bins.alpha}, {"p", &k.bins.p}, {"I", &k.bins.I}, {"mu", &k.bins.mu},
           {"gamma_dot", &k.bins.gamma_dot}, {"regularised", &k.bins.regularised}, {"error", &k.error},
+          {"velocity_variance", &k.bins.velocity_variance},
           {"du", &k.du}, {"dv", &k.dv}, {"drum_frame_speed_ratio", &k.drum_frame_ratio}, {"speed_error", &k.speed_error}, {"C_dem", &k.C_dem},
           {"C_continuum", &k.C_continuum}};
       for (const auto& [name, v] : fields) f.write(g + "/" + name, *v, {ny, nx});

@@ -1,5 +1,6 @@
 #include "ContinuumCells.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "Hdf5File.hpp"
@@ -46,6 +47,14 @@ ContinuumCells read_continuum_cells(const std::string& path) {
   c.alpha_C = column("alpha_C", 1);
   c.alpha_regularised = column("alpha_regularised", 1);
   c.alpha_gamma_dot = column("alpha_gamma_dot", 1);
+  const std::vector<double> aU2 = column("alpha_U2", 1);
+  c.alpha_velocity_variance.resize(c.n);
+  for (std::size_t k = 0; k < c.n; ++k) {
+    const double a = c.alpha[k];
+    double mean2 = 0;
+    for (int d = 0; d < 3; ++d) mean2 += c.alpha_U[3 * k + d] * c.alpha_U[3 * k + d];
+    c.alpha_velocity_variance[k] = a > 0 ? std::max(0.0, aU2[k] - mean2 / a) : 0.0;
+  }
   return c;
 }
 

@@ -19,6 +19,8 @@ struct ContinuumCells {
   // Time means of α and of α·q, so that bin means are Σ w α q / Σ w α.
   std::vector<double> alpha, alpha_U /* n × 3 */, alpha_p, alpha_I, alpha_mu, alpha_C, alpha_regularised,
       alpha_gamma_dot;
+  // α × the variance of the cell's velocity over the times averaged (from the means of α|U|² and αU).
+  std::vector<double> alpha_velocity_variance;
 };
 
 ContinuumCells read_continuum_cells(const std::string& path);

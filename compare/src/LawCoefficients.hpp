@@ -15,10 +15,14 @@ const std::vector<std::string>& coefficient_names(const std::string& law);
 
 struct RuntimeLaw {
   std::string name;
-  std::function<double(double)> mu, wellposedness;  // μ(I) and C(I)
+  std::function<double(double)> mu, nu, wellposedness;  // μ(I), ν(I) = I μ'/μ and C(I)
 };
 
 // Throws naming the law and the missing entry.
 RuntimeLaw make_law(const std::string& law, const Coefficients& c);
+
+// The <Law>Coeffs blocks of an OpenFOAM coefficient file (a case's constant/muICoefficients,
+// `compare fit`'s muIFits, cases/common/continuum/constant/muILiterature).
+std::map<std::string, Coefficients> read_coefficient_file(const std::string& path);
 
 }  // namespace rheodrum

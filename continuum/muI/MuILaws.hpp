@@ -109,6 +109,51 @@ Window wellposed_window(const Law& law) {
   return w;
 }
 
+// Linear stability of a frozen, uniform μ(I) state (SPEC §6), in the principal frame of its
+// strain rate (S = D/‖D‖ = diag(1, −1)): the perturbed deviatoric stress is
+//   δτ = 2η δD + S (a δp + b S:δD),
+// with a = μ* = μ(1 − ν/2) and b = η(ν − 1) for the unregularised law; a = b = 0 where a
+// regularisation makes the material Newtonian. The short-wave growth rate of a perturbation with
+// wave vector k (cos ϑ, sin ϑ), c = cos 2ϑ, incompressible:
+//   λ = −(η k²/ρ) N(c) / (1 − a c),  N(c) = (1 − ν) c² − a c + ν,  ν = 1 + b/η.
+// min over c of N is positive exactly where C(I) < 0.
+struct FrozenState {
+  double rho;  // density [kg/m³]
+  double eta;  // viscosity [Pa s]
+  double a;    // pressure coefficient of the stress (μ* unregularised)
+  double b;    // strain-rate coefficient [Pa s] (η(ν − 1) unregularised)
+};
+
+// The frozen state of a law at (I, p): η = μ p/|γ̇|, |γ̇| = I sqrt(p/ρ_p)/d.
+template <class Law>
+FrozenState frozen_state(const Law& law, double I, double p, double rho, double rho_p, double d) {
+  const double m = law.mu(I), n = nu(law, I);
+  const double gamma_dot = I * std::sqrt(p / rho_p) / d;
+  const double eta = m * p / gamma_dot;
+  FrozenState s = {rho, eta, m * (1.0 - 0.5 * n), eta * (n - 1.0)};
+  return s;
+}
+
+inline double growth_rate(const FrozenState& s, double kx, double ky) {
+  const double k2 = kx * kx + ky * ky;
+  if (k2 == 0.0) return 0.0;
+  const double c = (kx * kx - ky * ky) / k2;  // cos 2ϑ
+  const double nu1 = 1.0 + s.b / s.eta;
+  const double N = (1.0 - nu1) * c * c - s.a * c + nu1;
+  return -(s.eta * k2 / s.rho) * N / (1.0 - s.a * c);
+}
+
+// The largest short-wave growth rate over orientations at |k| = k (n samples of ϑ in [0, π/2]).
+inline double max_growth_rate(const FrozenState& s, double k, int n = 2001) {
+  double best = -1e300;
+  for (int i = 0; i < n; ++i) {
+    const double t = 0.5 * 3.14159265358979323846 * i / (n - 1);
+    const double g = growth_rate(s, k * std::cos(t), k * std::sin(t));
+    if (g > best) best = g;
+  }
+  return best;
+}
+
 // The Jop law with a μ_∞ I term at large I (Barker & Gray 2017, above I₁ᴺ):
 // μ = (μ₁ I₀ + μ₂ I + μ_∞ I²) / (I₀ + I).
 struct JopInfinityLaw {

@@ -85,6 +85,7 @@ ContinuumCells continuum_from(const DemRun& d) {
       for (int k = 0; k < 3; ++k) c.alpha_U.push_back(a * (d.valid[b] ? d.v[3 * b + k] : 0.0));
       c.alpha_p.push_back(a * d.p[b]), c.alpha_I.push_back(a * d.I[b]), c.alpha_mu.push_back(a * d.mu[b]);
       c.alpha_C.push_back(0), c.alpha_regularised.push_back(0), c.alpha_gamma_dot.push_back(a * d.gamma_dot[b]);
+      c.alpha_velocity_variance.push_back(0);
       ++c.n;
     }
   return c;
@@ -118,7 +119,8 @@ TEST(Compare, SamplingConservesGranularVolumeOnAPolarMesh) {
       const double a = u(rng);
       c.alpha.push_back(a);
       c.alpha_U.insert(c.alpha_U.end(), {a, 0, 0});
-      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot})
+      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot,
+                      &c.alpha_velocity_variance})
         f->push_back(a);
       ++c.n;
     }

@@ -43,3 +43,18 @@ TEST(MuI, BarkerGrayIsContinuousAndWellPosedBelowTheWindow) {
   const double I = 0.5 * bg.I1N;
   EXPECT_NEAR(bg.dmu_dI(I), (bg.mu(I + h * I) - bg.mu(I - h * I)) / (2 * h * I), 1e-5 * bg.dmu_dI(I));
 }
+
+// The short-wave growth rate is positive for some orientation exactly where C(I) > 0, grows as
+// k², and a Newtonian state (a = b = 0) decays at ν k² for every orientation.
+TEST(MuI, ShortWaveGrowthMatchesWellPosedness) {
+  const JopLaw law = JopLaw::literature();
+  for (double I : {1e-4, 1e-3, 0.005, 0.01, 0.03, 0.1, 0.3, 0.6, 1.0, 2.0, 5.0}) {
+    const FrozenState s = frozen_state(law, I, 1000.0, 1500.0, 2500.0, 0.003);
+    const double g1 = max_growth_rate(s, 100.0), g2 = max_growth_rate(s, 200.0);
+    EXPECT_EQ(g1 > 0, wellposedness(law, I) > 0) << "I = " << I;
+    EXPECT_NEAR(g2 / g1, 4.0, 1e-9) << "I = " << I;
+  }
+  const FrozenState newtonian = {1000.0, 2.0, 0.0, 0.0};
+  for (double t : {0.0, 0.3, 0.8, 1.2})
+    EXPECT_NEAR(growth_rate(newtonian, 50 * std::cos(t), 50 * std::sin(t)), -2.0 / 1000.0 * 2500.0, 1e-9);
+}

@@ -1,0 +1,158 @@
+// `stability`: numerical growth rates of the linearised μ(I) equations with PETSc/SLEPc (SPEC §6).
+//   stability state --law JopMuI --coefficients FILE --I 0.01 [--p 1000] [--levels 8,16,32]
+//   stability map dem.h5 --law JopMuI --coefficients FILE [-o stability.h5] [--levels 8,16]
+// For a frozen uniform state (a law at I and p, with a regularisation) on a periodic box of side
+// --box bead diameters, the largest growth rate at each grid level: bounded where the state is
+// well-posed (C < 0), growing as the square of the largest resolved wavenumber where it is not.
+#include <CLI/CLI.hpp>
+#include <slepcsys.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "DemRun.hpp"
+#include "Hdf5File.hpp"
+#include "LawCoefficients.hpp"
+#include "LinearisedMuI.hpp"
+#include "SnapshotWriter.hpp"
+
+using namespace rheodrum;
+
+namespace {
+
+struct GranularMaterial {
+  RuntimeLaw law;
+  std::string regularisation = "none";  // none | viscosityCap | minStrainRate
+  double nu_max = 0.1, gamma_dot_min = 1e-3;
+  double rho = 1500, rho_p = 2500, d = 0.003;
+};
+
+// The frozen state of the material at (I, p): δτ = 2η δD + 2D₀ (η_p δp + η_γ δ|γ̇|), so
+// a = |γ̇| η_p and b = |γ̇| η_γ; a regularisation that makes the material Newtonian zeroes both.
+muI::FrozenState frozen(const GranularMaterial& m, double I, double p) {
+  const double gd = I * std::sqrt(p / m.rho_p) / m.d;
+  if (m.regularisation == "minStrainRate" && gd < m.gamma_dot_min) {
+    const double Im = m.gamma_dot_min * m.d * std::sqrt(m.rho_p / p), mu = m.law.mu(Im), nu = m.law.nu(Im);
+    return {m.rho, mu * p / m.gamma_dot_min, gd / m.gamma_dot_min * mu * (1 - 0.5 * nu), 0.0};
+  }
+  const double mu = m.law.mu(I), nu = m.law.nu(I), eta = mu * p / gd;
+  if (m.regularisation == "viscosityCap" && eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
+  return {m.rho, eta, mu * (1 - 0.5 * nu), eta * (nu - 1)};
+}
+
+GranularMaterial material(const std::string& law, const std::string& file, const std::string& reg, double nu_max,
+                  double gmin) {
+  const auto laws = read_coefficient_file(file);
+  const auto it = laws.find(law);
+  if (it == laws.end()) throw std::runtime_error(file + ": no " + law + "Coeffs");
+  GranularMaterial m{make_law(law, it->second)};
+  m.regularisation = reg, m.nu_max = nu_max, m.gamma_dot_min = gmin;
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rheodrum stability: numerical growth rates of the linearised mu(I) equations (PETSc/SLEPc)"};
+  app.require_subcommand(1);
+  std::string law = "JopMuI", coeffs, reg = "none", dem_h5, run, out = "stability.h5";
+  double I = 0.01, p = 1000, nu_max = 0.1, gmin = 1e-3, box = 32;
+  std::vector<int> levels = {8, 16, 32};
+  for (CLI::App* c : {app.add_subcommand("state", "One frozen state at increasing resolution"),
+                      app.add_subcommand("map", "The growth exponent of every valid bin of a DEM run")}) {
+    c->add_option("--law", law, "JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI")->capture_default_str();
+    c->add_option("--coefficients", coeffs, "OpenFOAM coefficient file (muIFits, muILiterature)")->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--regularisation", reg, "none, viscosityCap (--nuMax) or minStrainRate (--gammaDotMin)")
+        ->check(CLI::IsMember({"none", "viscosityCap", "minStrainRate"}))->capture_default_str();
+    c->add_option("--nuMax", nu_max, "[m2/s]")->check(CLI::PositiveNumber)->capture_default_str();
+    c->add_option("--gammaDotMin", gmin, "[1/s]")->check(CLI::PositiveNumber)->capture_default_str();
+    c->add_option("--box", box, "Periodic box side in bead diameters")->check(CLI::PositiveNumber)->capture_default_str();
+    c->add_option("--levels", levels, "Grid sizes N (map: the last two)")->delimiter(',')->check(CLI::Range(4, 256));
+  }
+  CLI::App* st = app.get_subcommand("state");
+  st->add_option("--I", I, "Inertial number")->check(CLI::PositiveNumber)->capture_default_str();
+  st->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI::App* mp = app.get_subcommand("map");
+  mp->add_option("dem_h5", dem_h5, "Homogenised DEM fields")->required()->check(CLI::ExistingFile);
+  mp->add_option("--run", run, "Run (group) of dem.h5; default: the only one");
+  mp->add_option("-o,--out", out, "Output HDF5")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  if (SlepcInitializeNoArguments()) return 1;
+  int rc = 0;
+  try {
+    GranularMaterial m = material(law, coeffs, reg, nu_max, gmin);
+    if (st->parsed()) {
+      const double L = box * m.d;
+      const muI::FrozenState s = frozen(m, I, p);
+      std::printf("%s at I = %g, p = %g Pa (%s): eta = %.4g Pa s, a = %.4g, b = %.4g Pa s; C(I) = %.4g (%s)\n",
+                  law.c_str(), I, p, reg.c_str(), s.eta, s.a, s.b, m.law.wellposedness(I),
+                  m.law.wellposedness(I) > 0 ? "ill-posed" : "well-posed");
+      std::printf("%6s %12s %16s %16s %16s %8s\n", "N", "k_max [1/m]", "numerical [1/s]", "discrete theory",
+                  "short-wave(k_max)", "ratio");
+      double prev = NAN;
+      for (int N : levels) {
+        const double g = numerical_max_growth_rate(s, N, L);
+        const double kmax = M_PI * N / L;
+        std::printf("%6d %12.4g %16.6g %16.6g %16.6g %8.3f\n", N, kmax, g, discrete_max_growth_rate(s, N, L),
+                    muI::max_growth_rate(s, kmax), g / prev);
+        prev = g;
+      }
+    } else {
+      const DemRun d = read_dem_run(dem_h5, run, 0);
+      m.rho = d.bed_packing_fraction * d.bead_density, m.rho_p = d.bead_density, m.d = d.bead_diameter;
+      const double L = box * m.d;
+      const int n1 = levels.size() > 1 ? levels[levels.size() - 2] : 8, n2 = levels.back();
+      const std::size_t nb = d.grid.size();
+      std::vector<double> C(nb, NAN), g1(nb, NAN), g2(nb, NAN), exponent(nb, NAN);
+      std::size_t done = 0, valid = 0;
+      for (std::size_t b = 0; b < nb; ++b) valid += d.valid[b] == 1 && d.I[b] > 0 && d.p[b] > 0;
+      for (std::size_t b = 0; b < nb; ++b) {
+        if (!(d.valid[b] == 1 && d.I[b] > 0 && d.p[b] > 0)) continue;
+        const muI::FrozenState s = frozen(m, d.I[b], d.p[b]);
+        C[b] = m.law.wellposedness(d.I[b]);
+        g1[b] = numerical_max_growth_rate(s, n1, L);
+        g2[b] = numerical_max_growth_rate(s, n2, L);
+        // Growth ∝ k^e: e = log(g2/g1)/log(n2/n1) where the state grows at all; ≤ 0 means bounded.
+        exponent[b] = g1[b] > 0 && g2[b] > 0 ? std::log(g2[b] / g1[b]) / std::log(double(n2) / n1) : 0.0;
+        if (++done % 25 == 0) std::fprintf(stderr, "stability map: %zu/%zu bins\n", done, valid);
+      }
+      const std::size_t ny = d.grid.ny(), nx = d.grid.nx();
+      {
+        Hdf5File f = Hdf5File::create(out + ".tmp");
+        f.attribute("/", "format", std::string("rheodrum-stability-map"));
+        f.attribute("/", "law", law);
+        f.attribute("/", "regularisation", reg);
+        f.attribute("/", "dem_run", d.name);
+        f.attribute("/", "levels", std::to_string(n1) + "," + std::to_string(n2));
+        f.write("x_edges", d.grid.x_edges, d.grid.x_edges.size(), 1);
+        f.write("y_edges", d.grid.y_edges, d.grid.y_edges.size(), 1);
+        f.write("C", C, {ny, nx});
+        f.write("growth_coarse", g1, {ny, nx});
+        f.write("growth_fine", g2, {ny, nx});
+        f.write("exponent", exponent, {ny, nx});
+        f.attribute("exponent", "description",
+                    std::string("growth rate ~ k_max^exponent between the two levels; 0 where no growth (bounded)"));
+      }
+      commit_file(out + ".tmp", out);
+      std::size_t ill = 0, growing = 0, agree = 0;
+      for (std::size_t b = 0; b < nb; ++b)
+        if (std::isfinite(C[b])) {
+          ill += C[b] > 0, growing += exponent[b] > 1.5;
+          agree += (C[b] > 0) == (exponent[b] > 1.5);
+        }
+      std::printf("%s (%s) on %s: %zu bins; C > 0 in %zu; numerical growth ~k^2 (exponent > 1.5) in %zu; "
+                  "the two agree in %zu. Written: %s\n",
+                  law.c_str(), reg.c_str(), d.name.c_str(), done, ill, growing, agree, out.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stability: error: %s\n", e.what());
+    rc = 1;
+  }
+  SlepcFinalize();
+  return rc;
+}
