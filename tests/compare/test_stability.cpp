@@ -27,37 +27,33 @@ TEST(Stability, NewtonianDecaysAtTheSlowestResolvedMode) {
   }
 }
 
-TEST(Stability, WellPosedStateIsBounded) {
-  const muI::JopLaw law = muI::JopLaw::literature();
-  ASSERT_LT(muI::wellposedness(law, 0.1), 0);
-  const muI::FrozenState s = muI::frozen_state(law, 0.1, 1000.0, 1500.0, 2500.0, 0.003);
+// At N = 8, 16, 32: the SLEPc rate equals the discrete theory, has the sign expected, and changes
+// by `ratio` per refinement (1: bounded; 4: ∝ k²).
+static void expect_levels(const muI::FrozenState& s, bool grows, double ratio, double tolerance) {
   double prev = 0;
   for (int N : {8, 16, 32}) {
     const double g = numerical_max_growth_rate(s, N, L);
     EXPECT_NEAR(g, discrete_max_growth_rate(s, N, L), 1e-6 * std::abs(g)) << N;
-    EXPECT_LT(g, 0) << N;
+    EXPECT_EQ(g > 0, grows) << N;
     if (prev != 0) {
-      EXPECT_NEAR(g / prev, 1.0, 0.1) << N;
+      EXPECT_NEAR(g / prev, ratio, tolerance) << N;
     }
     prev = g;
   }
+}
+
+TEST(Stability, WellPosedStateIsBounded) {
+  const muI::JopLaw law = muI::JopLaw::literature();
+  ASSERT_LT(muI::wellposedness(law, 0.1), 0);
+  expect_levels(muI::frozen_state(law, 0.1, 1000.0, 1500.0, 2500.0, 0.003), false, 1.0, 0.1);
 }
 
 TEST(Stability, IllPosedStateGrowsAsKSquared) {
   const muI::JopLaw law = muI::JopLaw::literature();
   ASSERT_GT(muI::wellposedness(law, 2.0), 0);
   const muI::FrozenState s = muI::frozen_state(law, 2.0, 1000.0, 1500.0, 2500.0, 0.003);
-  double prev = 0;
-  for (int N : {8, 16, 32}) {
-    const double g = numerical_max_growth_rate(s, N, L);
-    EXPECT_NEAR(g, discrete_max_growth_rate(s, N, L), 1e-6 * g) << N;
-    EXPECT_GT(g, 0) << N;
-    if (prev != 0) {
-      EXPECT_NEAR(g / prev, 4.0, 0.05) << N;
-    }
-    // Close to the continuous short-wave rate at the largest resolved wavenumber (within the
-    // modified-wavenumber factor (2/π)² at the grid scale).
-    EXPECT_GT(g, 0.3 * muI::max_growth_rate(s, M_PI * N / L)) << N;
-    prev = g;
-  }
+  expect_levels(s, true, 4.0, 0.05);
+  // Close to the continuous short-wave rate at the largest resolved wavenumber (within the
+  // modified-wavenumber factor (2/π)² at the grid scale).
+  for (int N : {8, 16, 32}) EXPECT_GT(numerical_max_growth_rate(s, N, L), 0.3 * muI::max_growth_rate(s, M_PI * N / L)) << N;
 }
