@@ -20,7 +20,7 @@ def main():
     ap.add_argument("maps", nargs="+")
     ap.add_argument("-o", "--out", required=True)
     a = ap.parse_args()
-    fig, axes = plt.subplots(len(a.maps), 2, figsize=(9, 3.8 * len(a.maps)), squeeze=False)
+    fig, axes = plt.subplots(len(a.maps), 2, figsize=(9, 4.4 * len(a.maps)), squeeze=False)
     for row, path in enumerate(a.maps):
         with h5py.File(path, "r") as f:
             xe, ye = f["x_edges"][:].ravel(), f["y_edges"][:].ravel()
@@ -39,7 +39,7 @@ def main():
             ax.set_yticks([])
             ax.set_title(f"{label}\n{t}", fontsize=8)
             fig.colorbar(m, ax=ax, shrink=0.8)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
     fig.savefig(a.out, dpi=110)
     print(f"written: {a.out}")
 
