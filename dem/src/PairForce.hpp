@@ -9,6 +9,7 @@
 #include "BlowUp.hpp"
 #include "NeighbourList.hpp"
 #include "ParticleData.hpp"
+#include "ThreadRanges.hpp"
 
 namespace rheodrum {
 
@@ -20,7 +21,7 @@ struct PairForceBuffers {
 
 template <class Evaluator>
 Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, double radius,
-                            double overlap_limit, PairForceBuffers& out) {
+                            double overlap_limit, PairForceBuffers& out, ThreadRanges& ranges) {
   const std::size_t npairs = nl.pair_count();
   out.force.resize(npairs);
   out.n_cross_ft.resize(npairs);
@@ -32,14 +33,14 @@ Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Eva
   const auto& v = pd.velocity;
   const auto& w = pd.angular_velocity;
   const double contact2 = 4.0 * radius * radius;
-  const std::size_t n = pd.size();
   Offence worst;
 
 #pragma omp parallel
   {
     Offence local;
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    const double started = omp_get_wtime();
+    const auto [begin, end] = ranges.range();
+    for (std::size_t i = begin; i < end; ++i) {
       for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
         const Vec3 d{x.x[i] - x.x[j], x.y[i] - x.y[j], nl.min_image_z(x.z[i] - x.z[j])};
@@ -63,9 +64,11 @@ Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Eva
         out.touching[k] = 1;
       }
     }
+    ranges.record(omp_get_wtime() - started);
 #pragma omp critical(rheodrum_offence)
     worst.merge(local);
   }
+  ranges.rebalance();
   return worst;
 }
 

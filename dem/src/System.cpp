@@ -38,9 +38,10 @@ void System::initialise(bool rebuild_list) {
 void System::compute_forces(bool kick) {
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
-  Offence worst = compute_pair_forces(pd_, nl_, bb_, a, limit, pair_buf_);
+  ranges_.prepare(pd_.size());
+  Offence worst = compute_pair_forces(pd_, nl_, bb_, a, limit, pair_buf_, ranges_);
   if (p_.wall) {
-    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_));
+    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, ranges_));
   } else {
     wall_buf_.force.assign(pd_.size(), Vec3{});
     wall_buf_.torque.assign(pd_.size(), Vec3{});
@@ -61,25 +62,27 @@ void System::gather(bool kick) {
   const auto& second = nl_.second_pairs();
   const Vec3* pf = pair_buf_.force.data();
   const Vec3* pt = pair_buf_.n_cross_ft.data();
-  const std::size_t n = pd_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f = weight + wall_buf_.force[i];
-    Vec3 nft{};
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      f += pf[k];
-      nft += pt[k];
-    }
-    for (std::uint32_t e = second_start[i]; e < second_start[i + 1]; ++e) {
-      f -= pf[second[e]];
-      nft += pt[second[e]];
-    }
-    const Vec3 t = wall_buf_.torque[i] - a * nft;
-    pd_.force.set(i, f);
-    pd_.torque.set(i, t);
-    if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
-      pd_.velocity.set(i, pd_.velocity.get(i) + half_dt_m * f);
-      pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
+#pragma omp parallel
+  {
+    const auto [begin, end] = ranges_.range();
+    for (std::size_t i = begin; i < end; ++i) {
+      Vec3 f = weight + wall_buf_.force[i];
+      Vec3 nft{};
+      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
+        f += pf[k];
+        nft += pt[k];
+      }
+      for (std::uint32_t e = second_start[i]; e < second_start[i + 1]; ++e) {
+        f -= pf[second[e]];
+        nft += pt[second[e]];
+      }
+      const Vec3 t = wall_buf_.torque[i] - a * nft;
+      pd_.force.set(i, f);
+      pd_.torque.set(i, t);
+      if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
+        pd_.velocity.set(i, pd_.velocity.get(i) + half_dt_m * f);
+        pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
+      }
     }
   }
 }
@@ -101,24 +104,28 @@ void System::step() {
   // and whether anything became non-finite (caught before it reaches the neighbour list).
   double max_d2 = 0;
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(max : max_d2) reduction(&& : finite)
-  for (std::size_t i = 0; i < n; ++i) {
-    v.x[i] += half_dt_m * f.x[i];
-    v.y[i] += half_dt_m * f.y[i];
-    v.z[i] += half_dt_m * f.z[i];
-    w.x[i] += half_dt_I * t.x[i];
-    w.y[i] += half_dt_I * t.y[i];
-    w.z[i] += half_dt_I * t.z[i];
-    x.x[i] += dt * v.x[i];
-    x.y[i] += dt * v.y[i];
-    double z = x.z[i] + dt * v.z[i];
-    if (z >= lz) z -= lz;
-    else if (z < 0) z += lz;
-    x.z[i] = z;
-    const double dx = x.x[i] - ref.x[i], dy = x.y[i] - ref.y[i], dz = nl_.min_image_z(z - ref.z[i]);
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    max_d2 = std::max(max_d2, d2);
-    finite = finite && std::isfinite(d2 + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]);
+  ranges_.prepare(n);
+#pragma omp parallel reduction(max : max_d2) reduction(&& : finite)
+  {
+    const auto [begin, end] = ranges_.range();
+    for (std::size_t i = begin; i < end; ++i) {
+      v.x[i] += half_dt_m * f.x[i];
+      v.y[i] += half_dt_m * f.y[i];
+      v.z[i] += half_dt_m * f.z[i];
+      w.x[i] += half_dt_I * t.x[i];
+      w.y[i] += half_dt_I * t.y[i];
+      w.z[i] += half_dt_I * t.z[i];
+      x.x[i] += dt * v.x[i];
+      x.y[i] += dt * v.y[i];
+      double z = x.z[i] + dt * v.z[i];
+      if (z >= lz) z -= lz;
+      else if (z < 0) z += lz;
+      x.z[i] = z;
+      const double dx = x.x[i] - ref.x[i], dy = x.y[i] - ref.y[i], dz = nl_.min_image_z(z - ref.z[i]);
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      max_d2 = std::max(max_d2, d2);
+      finite = finite && std::isfinite(d2 + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]);
+    }
   }
   if (!finite) {
     Offence bad;

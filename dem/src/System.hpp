@@ -89,6 +89,7 @@ class System {
   std::vector<Vec3> wall_springs_;
   PairForceBuffers pair_buf_;
   WallForceBuffers wall_buf_;
+  ThreadRanges ranges_;  // the particles of each thread, shared by every loop of a step
   std::int64_t step_ = 0;
   double wall_angle_ = 0;
 };

@@ -6,6 +6,7 @@
 #include "BlowUp.hpp"
 #include "DrumWall.hpp"
 #include "ParticleData.hpp"
+#include "ThreadRanges.hpp"
 
 namespace rheodrum {
 
@@ -18,8 +19,9 @@ struct WallForceBuffers {
 
 template <class Evaluator>
 Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
-                            double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out) {
-  const std::size_t n = pd.size();
+                            double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out,
+                            const ThreadRanges& ranges) {
+  const std::size_t n = pd.size();  // ranges: those of the pair loop, for the same cache affinity
   out.force.resize(n);
   out.torque.resize(n);
   out.contact_point.resize(n);
@@ -28,8 +30,8 @@ Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const 
 #pragma omp parallel
   {
     Offence local;
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto [begin, end] = ranges.range();
+    for (std::size_t i = begin; i < end; ++i) {
       WallContact c;
       if (!wall.contact(pd.position.get(i), pd.velocity.get(i), pd.angular_velocity.get(i), radius, c)) {
         springs[i] = Vec3{};

@@ -1,0 +1,67 @@
+#pragma once
+// Contiguous particle ranges, one per thread, moved step by step towards equal measured time.
+// Static halves by particle count leave one thread idle at the end of each force loop: beads
+// whose neighbours have scattered indices (the flowing layer) cost more per bead than those of
+// the bed that turns as a block (measured: a third more). Dynamic chunks would balance, but
+// lose the cache affinity that all loops of a step share by using the same ranges. Which
+// thread does which particle never changes a result: each pair is computed on its own and each
+// particle sums its forces in a fixed order.
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include <omp.h>
+
+namespace rheodrum {
+
+class ThreadRanges {
+ public:
+  // Outside a parallel region, before the loops of a step: equal ranges when the number of
+  // particles or of threads changed.
+  void prepare(std::size_t n) {
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+    if (bounds_.size() == threads + 1 && bounds_.back() == n) return;
+    bounds_.resize(threads + 1);
+    for (std::size_t t = 0; t <= threads; ++t) bounds_[t] = n * t / threads;
+    busy_.assign(threads, 0.0);
+  }
+
+  // Inside a parallel region of omp_get_max_threads() threads: the calling thread's range.
+  std::pair<std::size_t, std::size_t> range() const {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    if (static_cast<std::size_t>(omp_get_num_threads()) + 1 != bounds_.size())  // a nested or reduced team
+      return t == 0 ? std::pair{bounds_.front(), bounds_.back()} : std::pair{bounds_.back(), bounds_.back()};
+    return {bounds_[t], bounds_[t + 1]};
+  }
+  // Inside the region: the seconds the calling thread spent on its range.
+  void record(double seconds) { busy_[static_cast<std::size_t>(omp_get_thread_num())] = seconds; }
+
+  // Outside the region, after it: move the bounds an eighth of the way (timings are noisy) to
+  // where the measured cost per particle of each range would give every thread the same time.
+  void rebalance() {
+    const std::size_t threads = busy_.size();
+    if (threads < 2) return;
+    double total = 0;
+    for (double b : busy_) total += b;
+    if (!(total > 0)) return;
+    std::vector<std::size_t> target(bounds_);
+    std::size_t t = 0;
+    double before = 0;  // measured time of the ranges before t
+    for (std::size_t k = 1; k < threads; ++k) {
+      const double want = total * static_cast<double>(k) / static_cast<double>(threads);
+      while (t + 1 < threads && before + busy_[t] < want) before += busy_[t++];
+      const double width = static_cast<double>(bounds_[t + 1] - bounds_[t]);
+      const double share = busy_[t] > 0 ? (want - before) / busy_[t] : 0.5;
+      target[k] = bounds_[t] + static_cast<std::size_t>(std::clamp(share, 0.0, 1.0) * width);
+    }
+    for (std::size_t k = 1; k < threads; ++k)
+      bounds_[k] = std::clamp((7 * bounds_[k] + target[k]) / 8, bounds_[k - 1], bounds_.back());
+  }
+
+ private:
+  std::vector<std::size_t> bounds_;
+  std::vector<double> busy_;
+};
+
+}  // namespace rheodrum
