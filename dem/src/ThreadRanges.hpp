@@ -34,8 +34,12 @@ class ThreadRanges {
       return t == 0 ? std::pair{bounds_.front(), bounds_.back()} : std::pair{bounds_.back(), bounds_.back()};
     return {bounds_[t], bounds_[t + 1]};
   }
-  // Inside the region: the seconds the calling thread spent on its range.
-  void record(double seconds) { busy_[static_cast<std::size_t>(omp_get_thread_num())] = seconds; }
+  // Inside the region: the seconds the calling thread spent on its range (kept only from a
+  // full team, whose ranges these are).
+  void record(double seconds) {
+    if (static_cast<std::size_t>(omp_get_num_threads()) == busy_.size())
+      busy_[static_cast<std::size_t>(omp_get_thread_num())] = seconds;
+  }
 
   // Outside the region, after it: move the bounds an eighth of the way (timings are noisy) to
   // where the measured cost per particle of each range would give every thread the same time.
