@@ -32,13 +32,13 @@ System::System(const SystemParameters& p)
 void System::initialise(bool rebuild_list) {
   wall_springs_.resize(pd_.size());
   if (rebuild_list || nl_.needs_rebuild(pd_.position)) nl_.build(pd_.position);
+  ranges_.prepare(pd_.size());  // step() prepares its own (a restored checkpoint skips this)
   compute_forces(false);
 }
 
 void System::compute_forces(bool kick) {
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
-  ranges_.prepare(pd_.size());
   Offence worst = compute_pair_forces(pd_, nl_, bb_, a, limit, pair_buf_, ranges_);
   if (p_.wall) {
     worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, ranges_));

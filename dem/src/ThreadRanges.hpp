@@ -1,11 +1,11 @@
 #pragma once
 // Contiguous particle ranges, one per thread, moved step by step towards equal measured time.
-// Static halves by particle count leave one thread idle at the end of each force loop: beads
-// whose neighbours have scattered indices (the flowing layer) cost more per bead than those of
-// the bed that turns as a block (measured: a third more). Dynamic chunks would balance, but
-// lose the cache affinity that all loops of a step share by using the same ranges. Which
-// thread does which particle never changes a result: each pair is computed on its own and each
-// particle sums its forces in a fixed order.
+// Static halves by particle count leave one thread idle at the end of each force loop: after
+// the flow, the beads of the upper bed (the fill numbers them last) cost a third more per bead
+// in the pair loop than those of the lower bed, though they have fewer listed pairs. Dynamic
+// chunks would balance, but lose the cache affinity that all loops of a step share by using the
+// same ranges. Which thread does which particle never changes a result: each pair is computed
+// on its own and each particle sums its forces in a fixed order.
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -27,18 +27,19 @@ class ThreadRanges {
     busy_.assign(threads, 0.0);
   }
 
-  // Inside a parallel region of omp_get_max_threads() threads: the calling thread's range.
+  // Inside a parallel region: the calling thread's range. A team other than the one prepared
+  // for (nested, or fewer threads) has thread 0 do everything.
   std::pair<std::size_t, std::size_t> range() const {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    if (static_cast<std::size_t>(omp_get_num_threads()) + 1 != bounds_.size())  // a nested or reduced team
-      return t == 0 ? std::pair{bounds_.front(), bounds_.back()} : std::pair{bounds_.back(), bounds_.back()};
-    return {bounds_[t], bounds_[t + 1]};
+    if (full_team()) {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      return {bounds_[t], bounds_[t + 1]};
+    }
+    return omp_get_thread_num() == 0 ? std::pair{bounds_.front(), bounds_.back()}
+                                     : std::pair{bounds_.back(), bounds_.back()};
   }
-  // Inside the region: the seconds the calling thread spent on its range (kept only from a
-  // full team, whose ranges these are).
+  // Inside the region: the seconds the calling thread spent on its range.
   void record(double seconds) {
-    if (static_cast<std::size_t>(omp_get_num_threads()) == busy_.size())
-      busy_[static_cast<std::size_t>(omp_get_thread_num())] = seconds;
+    if (full_team()) busy_[static_cast<std::size_t>(omp_get_thread_num())] = seconds;
   }
 
   // Outside the region, after it: move the bounds an eighth of the way (timings are noisy) to
@@ -49,7 +50,7 @@ class ThreadRanges {
     double total = 0;
     for (double b : busy_) total += b;
     if (!(total > 0)) return;
-    std::vector<std::size_t> target(bounds_);
+    target_ = bounds_;
     std::size_t t = 0;
     double before = 0;  // measured time of the ranges before t
     for (std::size_t k = 1; k < threads; ++k) {
@@ -57,15 +58,18 @@ class ThreadRanges {
       while (t + 1 < threads && before + busy_[t] < want) before += busy_[t++];
       const double width = static_cast<double>(bounds_[t + 1] - bounds_[t]);
       const double share = busy_[t] > 0 ? (want - before) / busy_[t] : 0.5;
-      target[k] = bounds_[t] + static_cast<std::size_t>(std::clamp(share, 0.0, 1.0) * width);
+      target_[k] = bounds_[t] + static_cast<std::size_t>(std::clamp(share, 0.0, 1.0) * width);
     }
     for (std::size_t k = 1; k < threads; ++k)
-      bounds_[k] = std::clamp((7 * bounds_[k] + target[k]) / 8, bounds_[k - 1], bounds_.back());
+      bounds_[k] = std::clamp((7 * bounds_[k] + target_[k]) / 8, bounds_[k - 1], bounds_.back());
   }
 
  private:
+  bool full_team() const { return static_cast<std::size_t>(omp_get_num_threads()) == busy_.size(); }
+
   std::vector<std::size_t> bounds_;
-  std::vector<double> busy_;
+  std::vector<double> busy_;         // seconds of each thread in the last pair loop
+  std::vector<std::size_t> target_;  // scratch of rebalance(), kept: no allocation per step
 };
 
 }  // namespace rheodrum

@@ -21,7 +21,7 @@ template <class Evaluator>
 Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
                             double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out,
                             const ThreadRanges& ranges) {
-  const std::size_t n = pd.size();  // ranges: those of the pair loop, for the same cache affinity
+  const std::size_t n = pd.size();
   out.force.resize(n);
   out.torque.resize(n);
   out.contact_point.resize(n);
@@ -30,7 +30,7 @@ Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const 
 #pragma omp parallel
   {
     Offence local;
-    const auto [begin, end] = ranges.range();
+    const auto [begin, end] = ranges.range();  // those of the pair loop: the same cache affinity
     for (std::size_t i = begin; i < end; ++i) {
       WallContact c;
       if (!wall.contact(pd.position.get(i), pd.velocity.get(i), pd.angular_velocity.get(i), radius, c)) {
