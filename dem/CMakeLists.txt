@@ -23,3 +23,6 @@ target_compile_definitions(rheodrum_dem PUBLIC RHEODRUM_VERSION="${PROJECT_VERSI
 add_executable(dem src/main.cpp)
 target_link_libraries(dem PRIVATE rheodrum_dem CLI11::CLI11)
 install(TARGETS dem RUNTIME DESTINATION bin)
+# The pair loop vectorises only if a square root need not set errno and a select need not keep
+# a floating-point trap of the branch it replaces (neither is ever looked at here).
+set_source_files_properties(src/System.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

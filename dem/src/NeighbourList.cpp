@@ -129,7 +129,7 @@ void NeighbourList::build(const VecArray& p) {
   springs_ = std::move(springs);
   ref_ = p;
   ++rebuilds_;
-  build_second_member_lists();
+  build_member_lists();
 }
 
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,
@@ -141,11 +141,14 @@ void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start
   start_ = std::move(start);
   pair_j_ = std::move(partner);
   springs_ = std::move(springs);
-  build_second_member_lists();
+  build_member_lists();
 }
 
-void NeighbourList::build_second_member_lists() {
+void NeighbourList::build_member_lists() {
   const std::size_t n = start_.size() - 1;
+  pair_i_.resize(pair_j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(pair_i_.begin() + start_[i], pair_i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
   second_start_.assign(n + 1, 0);
   for (const std::uint32_t j : pair_j_) ++second_start_[j + 1];
   for (std::size_t i = 0; i < n; ++i) second_start_[i + 1] += second_start_[i];

@@ -27,6 +27,8 @@ class NeighbourList {
   // Pairs of particle i (as first member) are start()[i] .. start()[i+1].
   const std::vector<std::uint32_t>& start() const { return start_; }
   const std::vector<std::uint32_t>& partner() const { return pair_j_; }
+  // The first member of each pair (the i whose range holds it), for loops over pairs.
+  const std::vector<std::uint32_t>& first() const { return pair_i_; }
   std::vector<Vec3>& springs() { return springs_; }
   const std::vector<Vec3>& springs() const { return springs_; }
 
@@ -43,19 +45,20 @@ class NeighbourList {
                std::vector<Vec3> springs);
 
   double length_z() const { return lz_; }
-  double min_image_z(double dz) const {
-    if (dz > 0.5 * lz_) return dz - lz_;
-    if (dz < -0.5 * lz_) return dz + lz_;
-    return dz;
+  double min_image_z(double dz) const { return min_image(dz, lz_); }
+  // For a period already in hand; as selects, so that loops calling it vectorise.
+  static double min_image(double dz, double lz) {
+    dz = dz > 0.5 * lz ? dz - lz : dz;
+    return dz < -0.5 * lz ? dz + lz : dz;
   }
 
  private:
-  void build_second_member_lists();
+  void build_member_lists();
 
   double cutoff_, skin_, lz_;
   std::size_t rebuilds_ = 0;
   VecArray ref_;
-  std::vector<std::uint32_t> start_, pair_j_;
+  std::vector<std::uint32_t> start_, pair_j_, pair_i_;
   std::vector<Vec3> springs_;
   std::vector<std::uint32_t> second_start_, second_pairs_;
   // Scratch, kept to avoid allocation on each rebuild.

@@ -39,7 +39,7 @@ void System::initialise(bool rebuild_list) {
 void System::compute_forces(bool kick) {
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
-  Offence worst = compute_pair_forces(pd_, nl_, bb_, a, limit, pair_buf_, ranges_);
+  Offence worst = compute_pair_forces(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, ranges_);
   if (p_.wall) {
     worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, ranges_));
   } else {
@@ -163,16 +163,18 @@ std::vector<ContactRecord> System::contacts() const {
   std::vector<ContactRecord> out;
   const auto& start = nl_.start();
   const auto& partner = nl_.partner();
-  const auto& x = pd_.position;
+  const ParticleArrays p(pd_);
+  const double contact2 = p_.bead_diameter * p_.bead_diameter;
   for (std::size_t i = 0; i + 1 < start.size(); ++i)
     for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      if (!pair_buf_.touching[k]) continue;
+      // The pair loop's own test (its vectorised form may round r² differently by one ulp)
       const std::uint32_t j = partner[k];
-      const Vec3 b{x.x[i] - x.x[j], x.y[i] - x.y[j], nl_.min_image_z(x.z[i] - x.z[j])};
+      const Vec3 b = pair_separation(p, nl_.length_z(), i, j);
+      if (!(dot(b, b) < contact2)) continue;
       out.push_back({pd_.id[i], pd_.id[j], pair_buf_.force[k], b});
     }
   for (std::size_t i = 0; i < pd_.size(); ++i)
-    if (wall_buf_.touching[i]) out.push_back({pd_.id[i], -1, wall_buf_.force[i], x.get(i) - wall_buf_.contact_point[i]});
+    if (wall_buf_.touching[i]) out.push_back({pd_.id[i], -1, wall_buf_.force[i], pd_.position.get(i) - wall_buf_.contact_point[i]});
   return out;
 }
 
