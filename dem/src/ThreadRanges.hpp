@@ -2,7 +2,8 @@
 // Contiguous particle ranges, one per thread, moved step by step towards equal measured time.
 // Static halves by particle count leave one thread idle at the end of each force loop: after
 // the flow, the beads of the upper bed (the fill numbers them last) cost a third more per bead
-// in the pair loop than those of the lower bed, though they have fewer listed pairs. Dynamic
+// in the skipping pair loop than those of the lower bed, though they have fewer listed pairs
+// (the SIMD loop's cost follows the listed pairs instead; measuring serves both). Dynamic
 // chunks would balance, but lose the cache affinity that all loops of a step share by using the
 // same ranges. Which thread does which particle never changes a result: each pair is computed
 // on its own and each particle sums its forces in a fixed order.
