@@ -61,26 +61,27 @@ void NeighbourList::build(const VecArray& p) {
     for (std::size_t i = 0; i < n; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // Visit the 27 cells around particle i, calling f(j) for every j > i within the cutoff.
+  // Visit the 27 cells around particle i, calling f(j) for every j > i within the cutoff. The
+  // three cells of a row along x are consecutive in the cell order, so their members are one
+  // range: 9 ranges per particle instead of 27 (cells hold about 1.5 beads, so the per-cell
+  // bookkeeping was most of the search).
   const auto for_neighbours = [&](std::size_t i, auto&& f) {
     const std::int64_t c = cell_of_[i];
     const std::int64_t ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
+    const std::int64_t jx0 = std::max<std::int64_t>(ix - 1, 0), jx1 = std::min<std::int64_t>(ix + 1, nx - 1);
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
     for (std::int64_t dz = -1; dz <= 1; ++dz) {
       const std::int64_t jz = (iz + dz + nz) % nz;
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         const std::int64_t jy = iy + dy;
         if (jy < 0 || jy >= ny) continue;
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          const std::int64_t jx = ix + dx;
-          if (jx < 0 || jx >= nx) continue;
-          const std::size_t cj = static_cast<std::size_t>((jz * ny + jy) * nx + jx);
-          for (std::uint32_t m = cell_start_[cj]; m < cell_start_[cj + 1]; ++m) {
-            const std::uint32_t j = cell_members_[m];
-            if (j <= i) continue;
-            const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j];
-            const double ddz = min_image_z(p.z[i] - p.z[j]);
-            if (ddx * ddx + ddy * ddy + ddz * ddz < rc2) f(j);
-          }
+        const std::size_t row = static_cast<std::size_t>((jz * ny + jy) * nx);
+        for (std::uint32_t m = cell_start_[row + jx0]; m < cell_start_[row + jx1 + 1]; ++m) {
+          const std::uint32_t j = cell_members_[m];
+          if (j <= i) continue;
+          const double ddx = xi - p.x[j], ddy = yi - p.y[j];
+          const double ddz = min_image_z(zi - p.z[j]);
+          if (ddx * ddx + ddy * ddy + ddz * ddz < rc2) f(j);
         }
       }
     }
