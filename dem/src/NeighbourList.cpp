@@ -146,6 +146,7 @@ void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start
 }
 
 void NeighbourList::build_member_lists() {
+  ++generation_;
   const std::size_t n = start_.size() - 1;
   pair_i_.resize(pair_j_.size());
   for (std::size_t i = 0; i < n; ++i)

@@ -23,6 +23,9 @@ class NeighbourList {
 
   std::size_t pair_count() const { return pair_j_.size(); }
   std::size_t rebuild_count() const { return rebuilds_; }
+  // Changes whenever the pairs do (a build or a restore): what derived lists are keyed on.
+  std::size_t generation() const { return generation_; }
+  double skin() const { return skin_; }
 
   // Pairs of particle i (as first member) are start()[i] .. start()[i+1].
   const std::vector<std::uint32_t>& start() const { return start_; }
@@ -56,7 +59,7 @@ class NeighbourList {
   void build_member_lists();
 
   double cutoff_, skin_, lz_;
-  std::size_t rebuilds_ = 0;
+  std::size_t rebuilds_ = 0, generation_ = 0;
   VecArray ref_;
   std::vector<std::uint32_t> start_, pair_j_, pair_i_;
   std::vector<Vec3> springs_;

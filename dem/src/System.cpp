@@ -41,7 +41,11 @@ void System::compute_forces(bool kick) {
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
   Offence worst = compute_pair_forces(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, ranges_);
   if (p_.wall) {
-    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, ranges_));
+    if (near_wall_generation_ != nl_.generation()) {
+      find_beads_near_wall(nl_.reference_positions(), wall_, a, nl_.skin(), near_wall_, wall_buf_);
+      near_wall_generation_ = nl_.generation();
+    }
+    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, ranges_, near_wall_));
   } else {
     wall_buf_.force.assign(pd_.size(), Vec3{});
     wall_buf_.torque.assign(pd_.size(), Vec3{});

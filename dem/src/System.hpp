@@ -89,6 +89,8 @@ class System {
   std::vector<Vec3> wall_springs_;
   PairForceBuffers pair_buf_;
   WallForceBuffers wall_buf_;
+  std::vector<std::uint32_t> near_wall_;  // the beads the wall loop looks at (WallForce.hpp)
+  std::size_t near_wall_generation_ = static_cast<std::size_t>(-1);  // the list generation they are for
   ThreadRanges ranges_;  // the particles of each thread, shared by every loop of a step
   std::int64_t step_ = 0;
   double wall_angle_ = 0;

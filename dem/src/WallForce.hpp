@@ -1,6 +1,8 @@
 #pragma once
-// The bead–drum loop: each bead against the cylinder, with one tangential spring per bead (a
-// sphere inside a convex cylinder touches it at one point at most).
+// The bead–drum loop: each bead near the cylinder against it, with one tangential spring per
+// bead (a sphere inside a convex cylinder touches it at one point at most).
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "BlowUp.hpp"
@@ -17,21 +19,37 @@ struct WallForceBuffers {
   std::vector<unsigned char> touching;
 };
 
+// The beads that may touch the wall before the neighbour list is next rebuilt, in index order:
+// those within reach + skin of it at the list's reference positions (between two builds no
+// bead moves more than skin/2). Only they are looked at; the buffers of all others are zeroed
+// here, once per build, instead of being written every step (most beads are far from the wall).
+inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall, double radius, double skin,
+                                 std::vector<std::uint32_t>& near, WallForceBuffers& out) {
+  const std::size_t n = reference.size();
+  const double from_axis = std::max(wall.radius() - radius - skin, 0.0);
+  near.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (reference.x[i] * reference.x[i] + reference.y[i] * reference.y[i] > from_axis * from_axis)
+      near.push_back(static_cast<std::uint32_t>(i));
+  out.force.assign(n, Vec3{});
+  out.torque.assign(n, Vec3{});
+  out.contact_point.assign(n, Vec3{});
+  out.touching.assign(n, 0);
+}
+
 template <class Evaluator>
 Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
                             double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out,
-                            const ThreadRanges& ranges) {
-  const std::size_t n = pd.size();
-  out.force.resize(n);
-  out.torque.resize(n);
-  out.contact_point.resize(n);
-  out.touching.resize(n);
+                            const ThreadRanges& ranges, const std::vector<std::uint32_t>& near) {
   Offence worst;
 #pragma omp parallel
   {
     Offence local;
     const auto [begin, end] = ranges.range();  // those of the pair loop: the same cache affinity
-    for (std::size_t i = begin; i < end; ++i) {
+    const auto first = std::lower_bound(near.begin(), near.end(), begin);
+    const auto last = std::lower_bound(first, near.end(), end);
+    for (auto it = first; it != last; ++it) {
+      const std::size_t i = *it;
       WallContact c;
       if (!wall.contact(pd.position.get(i), pd.velocity.get(i), pd.angular_velocity.get(i), radius, c)) {
         springs[i] = Vec3{};

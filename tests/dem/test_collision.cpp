@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "ContactExperiment.hpp"
+#include "System.hpp"
 #include "TestSupport.hpp"
 
 using namespace rheodrum;
@@ -94,4 +95,28 @@ TEST(ContactCommand, PrintsMeasuredRestitutionAndDurationForBothPairs) {
   const auto bad = test::run_dem("contact --pair bead-floor --speed 1");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("--pair"), std::string::npos) << bad.output;
+}
+
+// The wall loop looks only at beads that were within reach + skin of the wall when the list was
+// built. A bead just outside reach, moving outwards by less than skin/2 (so no rebuild), must
+// still feel the wall.
+TEST(Collision, BeadReachingTheWallBetweenListBuildsFeelsIt) {
+  SystemParameters p = paper_parameters();
+  p.gravity = Vec3{};
+  System s(p);
+  ParticleData& pd = s.particles();
+  pd.resize(1);
+  const double reach = p.drum_radius - p.bead_radius();
+  pd.position.set(0, Vec3{reach - 0.3 * p.skin, 0.0, 0.5 * p.length_z});
+  const double speed = 0.5;
+  pd.velocity.set(0, Vec3{speed, 0.0, 0.0});
+  s.initialise(true);
+  const std::size_t builds = s.neighbours().rebuild_count();
+  // After 0.32 skin it is 0.02 skin deep in the wall (well within one contact time) and has
+  // not moved the skin/2 that triggers a rebuild.
+  const auto steps = static_cast<int>(0.32 * p.skin / (speed * p.dt));
+  for (int k = 0; k < steps; ++k) s.step();
+  ASSERT_EQ(s.neighbours().rebuild_count(), builds) << "the test needs the bead to stay within skin/2";
+  EXPECT_LT(pd.force.x[0], 0.0) << "the wall pushes the bead back";
+  EXPECT_LT(pd.velocity.x[0], speed);
 }
