@@ -32,20 +32,21 @@ System::System(const SystemParameters& p)
 void System::initialise(bool rebuild_list) {
   wall_springs_.resize(pd_.size());
   if (rebuild_list || nl_.needs_rebuild(pd_.position)) nl_.build(pd_.position);
-  ranges_.prepare(pd_.size());  // step() prepares its own (a restored checkpoint skips this)
+  pair_ranges_.prepare(pd_.size());  // step() prepares them too (a restored checkpoint skips this)
+  particle_ranges_.prepare(pd_.size());
   compute_forces(false);
 }
 
 void System::compute_forces(bool kick) {
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
-  Offence worst = compute_pair_forces(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, ranges_);
+  Offence worst = compute_pair_forces(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_);
   if (p_.wall) {
     if (near_wall_generation_ != nl_.generation()) {
       find_beads_near_wall(nl_.reference_positions(), wall_, a, nl_.skin(), near_wall_, wall_buf_);
       near_wall_generation_ = nl_.generation();
     }
-    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, ranges_, near_wall_));
+    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, particle_ranges_, near_wall_));
   } else {
     wall_buf_.force.assign(pd_.size(), Vec3{});
     wall_buf_.torque.assign(pd_.size(), Vec3{});
@@ -68,7 +69,8 @@ void System::gather(bool kick) {
   const Vec3* pt = pair_buf_.n_cross_ft.data();
 #pragma omp parallel
   {
-    const auto [begin, end] = ranges_.range();
+    const double started = omp_get_wtime();
+    const auto [begin, end] = particle_ranges_.range();
     for (std::size_t i = begin; i < end; ++i) {
       Vec3 f = weight + wall_buf_.force[i];
       Vec3 nft{};
@@ -88,7 +90,9 @@ void System::gather(bool kick) {
         pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
       }
     }
+    particle_ranges_.record(omp_get_wtime() - started);
   }
+  particle_ranges_.rebalance();  // the gather ends a step's per-particle loops
 }
 
 void System::step() {
@@ -108,10 +112,12 @@ void System::step() {
   // and whether anything became non-finite (caught before it reaches the neighbour list).
   double max_d2 = 0;
   bool finite = true;
-  ranges_.prepare(n);
+  pair_ranges_.prepare(n);
+  particle_ranges_.prepare(n);
 #pragma omp parallel reduction(max : max_d2) reduction(&& : finite)
   {
-    const auto [begin, end] = ranges_.range();
+    const double started = omp_get_wtime();
+    const auto [begin, end] = particle_ranges_.range();
     for (std::size_t i = begin; i < end; ++i) {
       v.x[i] += half_dt_m * f.x[i];
       v.y[i] += half_dt_m * f.y[i];
@@ -130,6 +136,7 @@ void System::step() {
       max_d2 = std::max(max_d2, d2);
       finite = finite && std::isfinite(d2 + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]);
     }
+    particle_ranges_.record(omp_get_wtime() - started);
   }
   if (!finite) {
     Offence bad;

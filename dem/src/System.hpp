@@ -91,7 +91,11 @@ class System {
   WallForceBuffers wall_buf_;
   std::vector<std::uint32_t> near_wall_;  // the beads the wall loop looks at (WallForce.hpp)
   std::size_t near_wall_generation_ = static_cast<std::size_t>(-1);  // the list generation they are for
-  ThreadRanges ranges_;  // the particles of each thread, shared by every loop of a step
+  // The particles of each thread: one set balanced on the pair loop's time, one on the time of
+  // the per-particle loops (drift, wall, gather). Balanced together, a split that evens out
+  // the pair loop left the other thread twice the gather (the beads it gets have fewer pairs
+  // as first member, so it gets more of them), and every loop waits at its own barrier.
+  ThreadRanges pair_ranges_, particle_ranges_;
   std::int64_t step_ = 0;
   double wall_angle_ = 0;
 };

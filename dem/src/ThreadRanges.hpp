@@ -2,11 +2,13 @@
 // Contiguous particle ranges, one per thread, moved step by step towards equal measured time.
 // Static halves by particle count leave one thread idle at the end of each force loop: after
 // the flow, the beads of the upper bed (the fill numbers them last) cost a third more per bead
-// in the skipping pair loop than those of the lower bed, though they have fewer listed pairs
-// (the SIMD loop's cost follows the listed pairs instead; measuring serves both). Dynamic
-// chunks would balance, but lose the cache affinity that all loops of a step share by using the
-// same ranges. Which thread does which particle never changes a result: each pair is computed
-// on its own and each particle sums its forces in a fixed order.
+// in the skipping pair loop than those of the lower bed, though they have fewer listed pairs;
+// and the beads' pairs as first member (the pair loop's work) are not spread like their pairs
+// in all (the gather's), so the System keeps one set of ranges for the pair loop and one for
+// the per-particle loops, each balanced on the loops that use it. Dynamic chunks would
+// balance too, but lose the cache affinity of loops that find their particles where the last
+// loop left them (measured: -30 %). Which thread does which particle never changes a result:
+// each pair is computed on its own and each particle sums its forces in a fixed order.
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -38,19 +40,23 @@ class ThreadRanges {
     return omp_get_thread_num() == 0 ? std::pair{bounds_.front(), bounds_.back()}
                                      : std::pair{bounds_.back(), bounds_.back()};
   }
-  // Inside the region: the seconds the calling thread spent on its range.
+  // Inside a region: the seconds the calling thread spent on its range, added up over the
+  // loops that share these ranges until the next rebalance().
   void record(double seconds) {
-    if (full_team()) busy_[static_cast<std::size_t>(omp_get_thread_num())] = seconds;
+    if (full_team()) busy_[static_cast<std::size_t>(omp_get_thread_num())] += seconds;
   }
 
-  // Outside the region, after it: move the bounds an eighth of the way (timings are noisy) to
-  // where the measured cost per particle of each range would give every thread the same time.
+  // Outside the regions, after them: move the bounds an eighth of the way (timings are noisy)
+  // to where the measured cost per particle of each range would give every thread the same
+  // time; the recorded times start again from zero.
   void rebalance() {
     const std::size_t threads = busy_.size();
-    if (threads < 2) return;
     double total = 0;
     for (double b : busy_) total += b;
-    if (!(total > 0)) return;
+    if (threads < 2 || !(total > 0)) {
+      std::fill(busy_.begin(), busy_.end(), 0.0);
+      return;
+    }
     target_ = bounds_;
     std::size_t t = 0;
     double before = 0;  // measured time of the ranges before t
@@ -63,13 +69,14 @@ class ThreadRanges {
     }
     for (std::size_t k = 1; k < threads; ++k)
       bounds_[k] = std::clamp((7 * bounds_[k] + target_[k]) / 8, bounds_[k - 1], bounds_.back());
+    std::fill(busy_.begin(), busy_.end(), 0.0);
   }
 
  private:
   bool full_team() const { return static_cast<std::size_t>(omp_get_num_threads()) == busy_.size(); }
 
   std::vector<std::size_t> bounds_;
-  std::vector<double> busy_;         // seconds of each thread in the last pair loop
+  std::vector<double> busy_;         // seconds of each thread since the last rebalance()
   std::vector<std::size_t> target_;  // scratch of rebalance(), kept: no allocation per step
 };
 

@@ -40,12 +40,13 @@ inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall
 template <class Evaluator>
 Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
                             double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out,
-                            const ThreadRanges& ranges, const std::vector<std::uint32_t>& near) {
+                            ThreadRanges& ranges, const std::vector<std::uint32_t>& near) {
   Offence worst;
 #pragma omp parallel
   {
     Offence local;
-    const auto [begin, end] = ranges.range();  // those of the pair loop: the same cache affinity
+    const double started = omp_get_wtime();
+    const auto [begin, end] = ranges.range();  // those of the drift and the gather: the same caches
     const auto first = std::lower_bound(near.begin(), near.end(), begin);
     const auto last = std::lower_bound(first, near.end(), end);
     for (auto it = first; it != last; ++it) {
@@ -65,6 +66,7 @@ Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const 
       out.contact_point[i] = c.contact_point;
       out.touching[i] = 1;
     }
+    ranges.record(omp_get_wtime() - started);
 #pragma omp critical(rheodrum_offence)
     worst.merge(local);
   }
