@@ -10,6 +10,7 @@ add_executable(dem_tests
   dem/test_homogeniser.cpp
   dem/test_thread_ranges.cpp
   dem/test_pair_loops.cpp
+  dem/test_spatial_order.cpp
 )
 target_link_libraries(dem_tests PRIVATE rheodrum_dem GTest::gtest_main)
 target_compile_definitions(dem_tests PRIVATE

@@ -133,6 +133,43 @@ void NeighbourList::build(const VecArray& p) {
   build_member_lists();
 }
 
+void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  if (start_.size() != n + 1) return;  // no pairs yet: nothing to carry
+  new_of_old_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) new_of_old_[order[k]] = static_cast<std::uint32_t>(k);
+  // Count the pairs of each new first member, then place them; then sort each one's partners.
+  fill_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
+      ++fill_[std::min(new_of_old_[i], new_of_old_[pair_j_[k]]) + 1];
+  for (std::size_t i = 0; i < n; ++i) fill_[i + 1] += fill_[i];
+  std::vector<std::uint32_t> start(fill_);
+  renumbered_j_.resize(pair_j_.size());
+  renumbered_springs_.resize(pair_j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      const std::uint32_t a = new_of_old_[i], b = new_of_old_[pair_j_[k]];
+      const std::uint32_t slot = fill_[std::min(a, b)]++;
+      renumbered_j_[slot] = std::max(a, b);
+      renumbered_springs_[slot] = a < b ? springs_[k] : -springs_[k];
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    // Insertion sort: a bead has a handful of pairs.
+    for (std::uint32_t k = start[i] + 1; k < start[i + 1]; ++k)
+      for (std::uint32_t m = k; m > start[i] && renumbered_j_[m - 1] > renumbered_j_[m]; --m) {
+        std::swap(renumbered_j_[m - 1], renumbered_j_[m]);
+        std::swap(renumbered_springs_[m - 1], renumbered_springs_[m]);
+      }
+  }
+  start_ = std::move(start);
+  pair_j_.swap(renumbered_j_);
+  springs_.swap(renumbered_springs_);
+  std::vector<double> scratch;
+  reorder(ref_, order, scratch);
+  build_member_lists();
+}
+
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,
                             std::vector<std::uint32_t> partner, std::vector<Vec3> springs) {
   if (start.size() != reference.size() + 1 || partner.size() != springs.size() ||

@@ -20,6 +20,11 @@ class NeighbourList {
   bool exceeds_half_skin(double max_d2) const { return ref_.size() == 0 || max_d2 > 0.25 * skin_ * skin_; }
   // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
   void build(const VecArray& position);
+  // The beads were renumbered (new bead k is old bead order[k]): carry the pairs and their
+  // springs over to the new numbers, so that the next build() keeps their history. A pair whose
+  // members change places as first and second has its spring turned round (it is the first
+  // member's view of the contact).
+  void renumber(const std::vector<std::uint32_t>& order);
 
   std::size_t pair_count() const { return pair_j_.size(); }
   std::size_t rebuild_count() const { return rebuilds_; }
@@ -66,6 +71,8 @@ class NeighbourList {
   std::vector<std::uint32_t> second_start_, second_pairs_;
   // Scratch, kept to avoid allocation on each rebuild.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
+  std::vector<std::uint32_t> new_of_old_, renumbered_j_;
+  std::vector<Vec3> renumbered_springs_;
 };
 
 }  // namespace rheodrum

@@ -26,6 +26,19 @@ struct VecArray {
   bool operator==(const VecArray&) const = default;
 };
 
+// a[k] = old a[order[k]], through scratch (kept by the caller: no allocation per call).
+template <class T>
+void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
+  a.swap(scratch);
+}
+inline void reorder(VecArray& a, const std::vector<std::uint32_t>& order, std::vector<double>& scratch) {
+  reorder(a.x, order, scratch);
+  reorder(a.y, order, scratch);
+  reorder(a.z, order, scratch);
+}
+
 struct ParticleData {
   VecArray position;          // z wrapped into [0, L_z)
   VecArray velocity;
@@ -35,6 +48,12 @@ struct ParticleData {
   std::vector<std::int64_t> id;
 
   std::size_t size() const { return position.size(); }
+  // Bead k takes the state of bead order[k] (ids travel with their beads).
+  void reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
+               std::vector<std::int64_t>& id_scratch) {
+    for (VecArray* a : {&position, &velocity, &angular_velocity, &force, &torque}) rheodrum::reorder(*a, order, scratch);
+    rheodrum::reorder(id, order, id_scratch);
+  }
   void resize(std::size_t n) {
     position.resize(n);
     velocity.resize(n);

@@ -80,7 +80,8 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   if (!o.init_from.empty() && !fs::exists(o.init_from + "/" + final_file))
     throw RunError(o.init_from + ": is not a finished run (no " + std::string(final_file) + "); cannot start from it");
 
-  const SystemParameters sp = c.system_parameters();
+  SystemParameters sp = c.system_parameters();
+  sp.sort_particles = true;  // beads stored in space order (speed only; ids are what outputs name)
   Phases ph;
   ph.settle = o.init_from.empty() ? steps_for(c.settle_time, c.dt) : 0;
   ph.spinup = steps_for(c.spinup_time, c.dt);

@@ -1,5 +1,7 @@
 #include "System.hpp"
 
+#include "SpatialOrder.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -31,10 +33,20 @@ System::System(const SystemParameters& p)
 
 void System::initialise(bool rebuild_list) {
   wall_springs_.resize(pd_.size());
-  if (rebuild_list || nl_.needs_rebuild(pd_.position)) nl_.build(pd_.position);
+  if (rebuild_list || nl_.needs_rebuild(pd_.position)) build_list();
   pair_ranges_.prepare(pd_.size());  // step() prepares them too (a restored checkpoint skips this)
   particle_ranges_.prepare(pd_.size());
   compute_forces(false);
+}
+
+void System::build_list() {
+  if (p_.sort_particles) {
+    spatial_order(pd_.position, p_.bead_diameter + p_.skin, p_.length_z, order_, order_count_);
+    pd_.reorder(order_, scratch_, id_scratch_);
+    reorder(wall_springs_, order_, spring_scratch_);
+    nl_.renumber(order_);
+  }
+  nl_.build(pd_.position);
 }
 
 void System::compute_forces(bool kick) {
@@ -146,7 +158,7 @@ void System::step() {
     report_blow_up(bad, "non-finite");
   }
 
-  if (nl_.exceeds_half_skin(max_d2)) nl_.build(x);
+  if (nl_.exceeds_half_skin(max_d2)) build_list();
   wall_angle_ += wall_.omega() * dt;
   ++step_;
   compute_forces(true);
