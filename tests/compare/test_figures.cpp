@@ -1,6 +1,9 @@
 // The end of the DEM analysis chain on a small drum: dem run → dem homogenise → compare fit →
-// compare/figures, checking every file promised. The small drum's valid bins all creep (I ≪ I₀),
-// so the Jop law is undetermined: it must be reported as such, and the rest still fitted and drawn.
+// compare/figures, checking every file promised. The small drum's few valid bins all creep
+// (I ≪ I₀), so whether the data determine the Jop law (3 parameters) depends on the run's
+// trajectory — chaotic, so on the last bits of the engine's arithmetic: each law must be either
+// fitted or reported as not fitted, the same way in the log and in fits.json, and everything is
+// drawn either way.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -43,10 +46,16 @@ TEST(Figures, SmallDrumProducesEveryPromisedFile) {
       << out;
   ASSERT_EQ(sh(std::string(DEM_EXECUTABLE) + " homogenise " + d + "/run -o " + d + "/dem.h5", &out), 0) << out;
   ASSERT_EQ(sh(std::string(COMPARE_EXECUTABLE) + " fit " + d + "/dem.h5 -o " + d, &out), 0) << out;
-  EXPECT_NE(out.find("Jop: not fitted"), std::string::npos) << out;
   const std::string json = slurp(d + "/fits.json");
-  EXPECT_NE(json.find("\"daCruz\": {\"parameters\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"Jop\": {\"error\""), std::string::npos) << json;
+  bool any_not_fitted = false;
+  for (const std::string law : {"Jop", "daCruz", "logLinear"}) {
+    const bool fitted = json.find("\"" + law + "\": {\"parameters\"") != std::string::npos;
+    const bool refused = json.find("\"" + law + "\": {\"error\"") != std::string::npos;
+    EXPECT_NE(fitted, refused) << law << " must be either fitted or reported:\n" << json;
+    EXPECT_EQ(refused, out.find(law + ": not fitted") != std::string::npos) << law << ":\n" << out;
+    any_not_fitted = any_not_fitted || refused;
+  }
+  EXPECT_NE(json.find("\"daCruz\": {\"parameters\""), std::string::npos) << json;  // 2 parameters: always determined here
   EXPECT_NE(slurp(d + "/muIFits").find("daCruzMuICoeffs"), std::string::npos);
 
   ASSERT_EQ(sh("/usr/bin/python3 " + src + "/compare/figures " + d + "/dem.h5 " + d + "/fits.json -o " + d + "/fig", &out), 0)
@@ -68,7 +77,7 @@ TEST(Figures, SmallDrumProducesEveryPromisedFile) {
                            "map_theta_rpm22.1.png", "hist_theta_rpm22.1.png", "hist_theta_all.png", "theta_vs_I.png",
                            "collinearity.png", "phi_vs_I.png", "mu_vs_I.png", "index.html"})
     EXPECT_TRUE(fs::exists(dir / "fig" / name)) << name;
-  EXPECT_NE(slurp(d + "/fig/index.html").find("not fitted"), std::string::npos);
+  EXPECT_EQ(slurp(d + "/fig/index.html").find("not fitted") != std::string::npos, any_not_fitted);
 }
 
 TEST(Figures, CompareFitRefusesWhatItCannotFit) {
