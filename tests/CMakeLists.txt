@@ -13,6 +13,9 @@ add_executable(dem_tests
   dem/test_spatial_order.cpp
 )
 target_link_libraries(dem_tests PRIVATE rheodrum_dem GTest::gtest_main)
+# The pair loops are instantiated here too: with System.cpp's flags, so that the test runs the
+# vectorised code the engine runs (dem/CMakeLists.txt says why they are needed).
+set_source_files_properties(dem/test_pair_loops.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_compile_definitions(dem_tests PRIVATE
   RHEODRUM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEM_EXECUTABLE="$<TARGET_FILE:dem>")
