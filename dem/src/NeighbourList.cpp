@@ -133,7 +133,12 @@ void NeighbourList::build(const VecArray& p) {
   build_member_lists();
 }
 
-void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
+void NeighbourList::build(const VecArray& p, const std::vector<std::uint32_t>& order) {
+  renumber_pairs(order);
+  build(p);
+}
+
+void NeighbourList::renumber_pairs(const std::vector<std::uint32_t>& order) {
   const std::size_t n = order.size();
   if (start_.size() != n + 1) return;  // no pairs yet: nothing to carry
   new_of_old_.resize(n);
@@ -165,9 +170,6 @@ void NeighbourList::renumber(const std::vector<std::uint32_t>& order) {
   start_ = std::move(start);
   pair_j_.swap(renumbered_j_);
   springs_.swap(renumbered_springs_);
-  std::vector<double> scratch;
-  reorder(ref_, order, scratch);
-  build_member_lists();
 }
 
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,

@@ -20,11 +20,10 @@ class NeighbourList {
   bool exceeds_half_skin(double max_d2) const { return ref_.size() == 0 || max_d2 > 0.25 * skin_ * skin_; }
   // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
   void build(const VecArray& position);
-  // The beads were renumbered (new bead k is old bead order[k]): carry the pairs and their
-  // springs over to the new numbers, so that the next build() keeps their history. A pair whose
-  // members change places as first and second has its spring turned round (it is the first
-  // member's view of the contact).
-  void renumber(const std::vector<std::uint32_t>& order);
+  // The same after the beads were renumbered (new bead k is old bead order[k]): the springs
+  // follow their beads; a pair whose members change places as first and second has its spring
+  // turned round (it is the first member's view of the contact).
+  void build(const VecArray& position, const std::vector<std::uint32_t>& order);
 
   std::size_t pair_count() const { return pair_j_.size(); }
   std::size_t rebuild_count() const { return rebuilds_; }
@@ -62,6 +61,8 @@ class NeighbourList {
 
  private:
   void build_member_lists();
+  // The old pairs and springs under the new numbers, sorted as build() expects to find them.
+  void renumber_pairs(const std::vector<std::uint32_t>& order);
 
   double cutoff_, skin_, lz_;
   std::size_t rebuilds_ = 0, generation_ = 0;

@@ -40,13 +40,11 @@ void System::initialise(bool rebuild_list) {
 }
 
 void System::build_list() {
-  if (p_.sort_particles) {
-    spatial_order(pd_.position, p_.bead_diameter + p_.skin, p_.length_z, order_, order_count_);
-    pd_.reorder(order_, scratch_, id_scratch_);
-    reorder(wall_springs_, order_, spring_scratch_);
-    nl_.renumber(order_);
-  }
-  nl_.build(pd_.position);
+  if (!p_.sort_particles) return nl_.build(pd_.position);
+  spatial_order(pd_.position, p_.bead_diameter + p_.skin, p_.length_z, order_, order_count_);
+  pd_.reorder(order_, scratch_, id_scratch_);
+  reorder(wall_springs_, order_, spring_scratch_);
+  nl_.build(pd_.position, order_);
 }
 
 void System::compute_forces(bool kick) {
