@@ -194,7 +194,7 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
 
 template <class Evaluator>
 Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
-                            PairForceBuffers& out, ThreadRanges& ranges) {
+                            PairForceBuffers& out, ThreadRanges& ranges) {  // ranges: the caller rebalances
   const std::size_t npairs = nl.pair_count();
   out.force.resize(npairs);
   out.n_cross_ft.resize(npairs);
@@ -216,7 +216,6 @@ Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Eva
       worst.merge(local);
     }
   }
-  ranges.rebalance();
   return worst;
 }
 

@@ -34,9 +34,13 @@ System::System(const SystemParameters& p)
 void System::initialise(bool rebuild_list) {
   wall_springs_.resize(pd_.size());
   if (rebuild_list || nl_.needs_rebuild(pd_.position)) build_list();
-  pair_ranges_.prepare(pd_.size());  // step() prepares them too (a restored checkpoint skips this)
-  particle_ranges_.prepare(pd_.size());
+  prepare_ranges();  // step() prepares them too (a restored checkpoint skips this)
   compute_forces(false);
+}
+
+void System::prepare_ranges() {
+  pair_ranges_.prepare(pd_.size());
+  particle_ranges_.prepare(pd_.size());
 }
 
 void System::build_list() {
@@ -64,6 +68,9 @@ void System::compute_forces(bool kick) {
   }
   if (worst.any()) report_blow_up(worst, "overlap");
   gather(kick);
+  // Each set of ranges on the times of the loops that used it (pairs; wall, gather, drift).
+  pair_ranges_.rebalance();
+  particle_ranges_.rebalance();
 }
 
 void System::gather(bool kick) {
@@ -102,7 +109,6 @@ void System::gather(bool kick) {
     }
     particle_ranges_.record(omp_get_wtime() - started);
   }
-  particle_ranges_.rebalance();  // the gather ends a step's per-particle loops
 }
 
 void System::step() {
@@ -122,8 +128,7 @@ void System::step() {
   // and whether anything became non-finite (caught before it reaches the neighbour list).
   double max_d2 = 0;
   bool finite = true;
-  pair_ranges_.prepare(n);
-  particle_ranges_.prepare(n);
+  prepare_ranges();
 #pragma omp parallel reduction(max : max_d2) reduction(&& : finite)
   {
     const double started = omp_get_wtime();

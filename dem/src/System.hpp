@@ -81,6 +81,7 @@ class System {
   void compute_forces(bool kick);
   void gather(bool kick);
   void build_list();  // with the beads renumbered first, when sorting
+  void prepare_ranges();
   [[noreturn]] void report_blow_up(const Offence& o, const char* what) const;
 
   SystemParameters p_;
@@ -92,12 +93,12 @@ class System {
   PairForceBuffers pair_buf_;
   WallForceBuffers wall_buf_;
   std::vector<std::uint32_t> near_wall_;  // the beads the wall loop looks at (WallForce.hpp)
-  std::size_t near_wall_generation_ = static_cast<std::size_t>(-1);
+  std::size_t near_wall_generation_ = static_cast<std::size_t>(-1);  // the list generation they are for
   // Scratch of the renumbering, kept between rebuilds.
   std::vector<std::uint32_t> order_, order_count_;
   std::vector<double> scratch_;
   std::vector<std::int64_t> id_scratch_;
-  std::vector<Vec3> spring_scratch_;  // the list generation they are for
+  std::vector<Vec3> spring_scratch_;
   // The particles of each thread: one set balanced on the pair loop's time, one on the time of
   // the per-particle loops (drift, wall, gather). Balanced together, a split that evens out
   // the pair loop left the other thread twice the gather (the beads it gets have fewer pairs

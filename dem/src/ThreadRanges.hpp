@@ -53,10 +53,13 @@ class ThreadRanges {
     const std::size_t threads = busy_.size();
     double total = 0;
     for (double b : busy_) total += b;
-    if (threads < 2 || !(total > 0)) {
-      std::fill(busy_.begin(), busy_.end(), 0.0);
-      return;
-    }
+    if (threads >= 2 && total > 0) move_bounds(total);
+    std::fill(busy_.begin(), busy_.end(), 0.0);
+  }
+
+ private:
+  void move_bounds(double total) {
+    const std::size_t threads = busy_.size();
     target_ = bounds_;
     std::size_t t = 0;
     double before = 0;  // measured time of the ranges before t
@@ -69,10 +72,8 @@ class ThreadRanges {
     }
     for (std::size_t k = 1; k < threads; ++k)
       bounds_[k] = std::clamp((7 * bounds_[k] + target_[k]) / 8, bounds_[k - 1], bounds_.back());
-    std::fill(busy_.begin(), busy_.end(), 0.0);
   }
 
- private:
   bool full_team() const { return static_cast<std::size_t>(omp_get_num_threads()) == busy_.size(); }
 
   std::vector<std::size_t> bounds_;
