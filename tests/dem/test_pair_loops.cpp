@@ -85,7 +85,7 @@ TEST(PairLoops, SimdAndSkippingLoopsAgree) {
       {0, n});
 
   const PairState s;
-  int touching = 0, sliding = 0;
+  int touching = 0, sliding = 0, sticking = 0;
   for (std::int64_t k = 0; k < n; ++k) {
     const Vec3 f = skip.out.force[k];
     const Vec3 b = pair_separation(ParticleArrays(s.pd), lz, s.nl.first()[k], s.nl.partner()[k]);
@@ -100,11 +100,15 @@ TEST(PairLoops, SimdAndSkippingLoopsAgree) {
     EXPECT_LT(norm(simd.out.force[k] - f), 1e-12 * scale) << "pair " << k;
     EXPECT_LT(norm(simd.out.n_cross_ft[k] - skip.out.n_cross_ft[k]), 1e-12 * scale) << "pair " << k;
     EXPECT_LT(norm(simd.springs[k] - skip.springs[k]), 1e-12 * norm(skip.springs[k]) + 1e-20) << "pair " << k;
-    const Vec3 ft = skip.out.n_cross_ft[k];
-    sliding += norm(ft) > 0 && norm(skip.springs[k]) < 0.9e-4;  // truncated springs are short
+    // Both branches of the Coulomb law must be exercised: |f_t| = |n × f_t| against μ f_n.
+    const double fn = dot(f, (1.0 / norm(b)) * b), ft = norm(skip.out.n_cross_ft[k]);
+    const double cone = law.parameters().mu * fn;
+    sliding += fn > 0 && ft > (1 - 1e-9) * cone;
+    sticking += fn > 0 && ft < 0.99 * cone;
   }
   EXPECT_GT(touching, n / 4) << "the state should hold many contacts";
-  EXPECT_GT(sliding, 0);
+  EXPECT_GT(sliding, touching / 10) << "the state should hold sliding contacts";
+  EXPECT_GT(sticking, touching / 10) << "the state should hold sticking contacts";
 }
 
 TEST(PairLoops, SimdLoopGivesTheSameBitsForAnySplitBetweenThreads) {
