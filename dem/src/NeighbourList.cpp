@@ -190,13 +190,29 @@ void NeighbourList::build_member_lists() {
   pair_i_.resize(pair_j_.size());
   for (std::size_t i = 0; i < n; ++i)
     std::fill(pair_i_.begin() + start_[i], pair_i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
-  second_start_.assign(n + 1, 0);
-  for (const std::uint32_t j : pair_j_) ++second_start_[j + 1];
-  for (std::size_t i = 0; i < n; ++i) second_start_[i + 1] += second_start_[i];
-  second_pairs_.resize(pair_j_.size());
-  fill_.assign(second_start_.begin(), second_start_.end() - 1);
-  // Ascending pair index within each particle's range.
-  for (std::uint32_t k = 0; k < pair_j_.size(); ++k) second_pairs_[fill_[pair_j_[k]]++] = k;
+  build_chunks();
+}
+
+void NeighbourList::build_chunks() {
+  // Greedy, from the first particle on: chunk c ends where the pairs of chunk c + 1 - colours
+  // end (past its last second member), and holds at least min_chunk particles. In space order a
+  // pair's members are at most about two slabs of cells apart, so chunks hold a few hundred
+  // beads; in any order the chunks are right, only fewer.
+  constexpr std::size_t min_chunk = 32;
+  const std::size_t n = start_.size() - 1;
+  const auto last_partner = [&](std::size_t c) {  // one past the largest second member of chunk c
+    std::uint32_t last = 0;
+    for (std::size_t i = chunk_start_[c]; i < chunk_start_[c + 1]; ++i)
+      if (start_[i + 1] > start_[i]) last = std::max(last, pair_j_[start_[i + 1] - 1] + 1);  // partners ascend
+    return static_cast<std::size_t>(last);
+  };
+  chunk_start_.assign(1, 0);
+  while (chunk_start_.back() < n) {
+    const std::size_t c = chunk_start_.size() - 1;  // the chunk whose end is placed now
+    std::size_t end = chunk_start_[c] + min_chunk;
+    if (c + 1 >= chunk_colours) end = std::max(end, last_partner(c + 1 - chunk_colours));
+    chunk_start_.push_back(static_cast<std::uint32_t>(std::min(end, n)));
+  }
 }
 
 }  // namespace rheodrum

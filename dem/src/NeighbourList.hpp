@@ -1,7 +1,7 @@
 #pragma once
 // Verlet list built from a cell list, periodic along z, as a half list (i < j) in CSR form.
 // It also owns the per-pair contact history (the tangential springs), which survives rebuilds,
-// and the incidence lists that let forces be gathered per particle without atomics.
+// and the chunks that let forces be added to both members of each pair without atomics.
 #include <cstdint>
 #include <vector>
 
@@ -39,12 +39,14 @@ class NeighbourList {
   std::vector<Vec3>& springs() { return springs_; }
   const std::vector<Vec3>& springs() const { return springs_; }
 
-  // Pairs in which particle p is the second member: second_start()[p] .. [p+1] index into
-  // second_pairs(), which holds pair indices in ascending order (its first-member pairs are
-  // the contiguous range start()[p] .. start()[p+1]). Gathering through these two ranges sums
-  // each particle's forces in a fixed order, with no atomics and no branches.
-  const std::vector<std::uint32_t>& second_start() const { return second_start_; }
-  const std::vector<std::uint32_t>& second_pairs() const { return second_pairs_; }
+  // Chunks: consecutive ranges of particles, chunk c = chunk_start()[c] .. [c+1], such that the
+  // second member of every pair of chunk c lies in chunks c .. c + chunk_colours - 1. Chunks of
+  // one colour (c mod chunk_colours) therefore add forces to disjoint particles and can do so in
+  // parallel, colour after colour: each particle's sum then has a fixed order, whatever the
+  // threads. They follow from the pairs alone (a restored list has the same chunks).
+  static constexpr std::size_t chunk_colours = 4;
+  const std::vector<std::uint32_t>& chunk_start() const { return chunk_start_; }
+  std::size_t chunk_count() const { return chunk_start_.size() - 1; }
 
   // Checkpoint support: the exact list state, so a resumed run continues bit for bit.
   const VecArray& reference_positions() const { return ref_; }
@@ -61,6 +63,7 @@ class NeighbourList {
 
  private:
   void build_member_lists();
+  void build_chunks();
   // The old pairs and springs under the new numbers, sorted as build() expects to find them.
   void renumber_pairs(const std::vector<std::uint32_t>& order);
 
@@ -69,7 +72,7 @@ class NeighbourList {
   VecArray ref_;
   std::vector<std::uint32_t> start_, pair_j_, pair_i_;
   std::vector<Vec3> springs_;
-  std::vector<std::uint32_t> second_start_, second_pairs_;
+  std::vector<std::uint32_t> chunk_start_{0};
   // Scratch, kept to avoid allocation on each rebuild.
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
   std::vector<std::uint32_t> new_of_old_, renumbered_j_;

@@ -1,8 +1,9 @@
 #pragma once
 // The generic pair loop: owns the iteration over the neighbour list and the threading, and
-// asks an evaluator for the force of each contact (HOOMD's PotentialPair pattern). Forces are
-// written per pair, then gathered per particle in a fixed order: no atomics, and the same
-// result for any number of threads.
+// asks an evaluator for the force of each contact (HOOMD's PotentialPair pattern). The
+// contacts of each chunk of the list are packed, then their forces added to both members,
+// chunks of one colour at a time (NeighbourList.hpp): no atomics, and each particle sums its
+// forces in a fixed order, the same for any number of threads.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -15,10 +16,28 @@
 
 namespace rheodrum {
 
+// The loops' results. The contacts (touching pairs) of the chunks of one thread's range are
+// packed into the slots from the range's first pair on, in pair order; chunk c's are the slots
+// contact_begin[c] .. contact_end[c]. The sums per particle come after.
 struct PairForceBuffers {
-  std::vector<Vec3> force;       // on the first member
-  std::vector<Vec3> n_cross_ft;  // n × f_t: torque on either member is -radius · this
-};  // (no touching flag: a byte store per pair costs the vectorised loop a tenth of its speed)
+  std::vector<std::uint32_t> pair;  // per slot: the contact's pair
+  std::vector<Vec3> force;          // per slot: on the first member
+  std::vector<Vec3> n_cross_ft;     // per slot: n × f_t; the torque on either member is -radius · this
+  std::vector<Vec3> spring;         // per slot: the SIMD loop's scratch
+  std::vector<std::uint32_t> contact_begin, contact_end;  // per chunk
+  std::vector<Vec3> particle_force, particle_n_cross_ft;  // per particle: the sums over its contacts
+
+  void resize(std::size_t pairs, std::size_t chunks, std::size_t particles) {
+    pair.resize(pairs);
+    force.resize(pairs);
+    n_cross_ft.resize(pairs);
+    spring.resize(pairs);
+    contact_begin.resize(chunks);
+    contact_end.resize(chunks);
+    particle_force.resize(particles);
+    particle_n_cross_ft.resize(particles);
+  }
+};
 
 // What a pair loop needs besides the particles and the list.
 struct PairLoopInput {
@@ -27,7 +46,7 @@ struct PairLoopInput {
 };
 
 // Raw views of the particle arrays, copied into a loop's locals, so that no store in it forces
-// them to be reloaded (a requirement for the all-lanes loop to vectorise).
+// them to be reloaded (a requirement for the SIMD loop to vectorise).
 struct ParticleArrays {
   const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   explicit ParticleArrays(const ParticleData& pd)
@@ -53,132 +72,204 @@ inline ContactKinematics pair_kinematics(const ParticleArrays& p, std::size_t i,
   return c;
 }
 
-// Pairs k0 .. k1 (those of particles in one thread's range), skipping the pairs that do not
+// Pairs k0 .. k1 (those of the chunks of one thread's range), skipping the pairs that do not
 // touch. Returns how many overlap beyond the limit.
 template <class Evaluator>
 std::int64_t pair_forces_skipping(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
-                                  const PairLoopInput& in, std::int64_t k0, std::int64_t k1, PairForceBuffers& out) {
+                                  const PairLoopInput& in, std::size_t c0, std::size_t c1, PairForceBuffers& out) {
   const ParticleArrays p(pd);
   const double lz = nl.length_z();
   const auto& first = nl.first();
   const auto& partner = nl.partner();
+  const auto& start = nl.start();
+  const auto& chunk = nl.chunk_start();
   auto& springs = nl.springs();
   const double contact2 = 4.0 * in.radius * in.radius;
   std::int64_t beyond = 0;
-  for (std::int64_t k = k0; k < k1; ++k) {
-    const std::size_t i = first[k], j = partner[k];
-    const Vec3 d = pair_separation(p, lz, i, j);
-    const double r2 = dot(d, d);
-    if (r2 >= contact2) {  // not touching: the contact, and its history, is over
-      springs[k] = Vec3{};
-      out.force[k] = Vec3{};
-      out.n_cross_ft[k] = Vec3{};
-      continue;
+  std::uint32_t n = start[chunk[c0]];  // the next slot
+  for (std::size_t c = c0; c < c1; ++c) {
+    out.contact_begin[c] = n;
+    for (std::uint32_t k = start[chunk[c]]; k < start[chunk[c + 1]]; ++k) {
+      const std::size_t i = first[k], j = partner[k];
+      const Vec3 d = pair_separation(p, lz, i, j);
+      const double r2 = dot(d, d);
+      if (r2 >= contact2) {  // not touching: the contact, and its history, is over
+        springs[k] = Vec3{};
+        continue;
+      }
+      const ContactKinematics ck = pair_kinematics(p, i, j, d, std::sqrt(r2), in.radius);
+      beyond += ck.overlap > in.overlap_limit;
+      const ContactForce f = law.evaluate(ck, springs[k]);
+      out.pair[n] = k;
+      out.force[n] = f.force;
+      out.n_cross_ft[n] = cross(ck.n, f.tangential);
+      ++n;
     }
-    const ContactKinematics c = pair_kinematics(p, i, j, d, std::sqrt(r2), in.radius);
-    beyond += c.overlap > in.overlap_limit;
-    const ContactForce f = law.evaluate(c, springs[k]);
-    out.force[k] = f.force;
-    out.n_cross_ft[k] = cross(c.n, f.tangential);
+    out.contact_end[c] = n;
   }
   return beyond;
 }
 
-// The all-lanes loop works in blocks of this many consecutive pairs, partial blocks through
-// scratch copies: every pair is then computed by the same instructions whatever the thread
-// ranges (a compiler's scalar remainder loop rounds differently from its vector body).
+#if defined(__x86_64__)
+// The SIMD loop, compiled for x86-64-v3 (AVX2, FMA) and chosen at run time where the CPU has
+// it. It works in blocks of this many pairs (or contacts), a partial block through scratch
+// copies, and each block through one function that is never inlined: every pair is then
+// computed by the same instructions whatever the thread ranges (a compiler's scalar remainder
+// loop rounds differently from its vector body, and an inlined copy for scratch arrays may be
+// vectorised differently again).
 constexpr std::int64_t pair_block = 8;
+#define RHEODRUM_SIMD __attribute__((target("arch=x86-64-v3")))
 
-// One block of pairs (the arrays point at its first pair), evaluated all alike: the law is
-// applied to every listed pair and the result of those that do not touch replaced by zeros
-// with selects. No branch, so the compiler runs 4 pairs per instruction. Only a third of the
-// listed pairs touch, yet this is faster on SIMD hardware than skipping them (a branch that
-// mispredicts); without SIMD it is slower.
-template <class Evaluator>
-__attribute__((always_inline)) inline std::int64_t pair_block_all_lanes(const ParticleArrays& p, double lz,
-                                                                         const Evaluator& law, double radius,
-                                                                         double limit, const std::uint32_t* first,
-                                                                         const std::uint32_t* partner, Vec3* springs,
-                                                                         Vec3* force, Vec3* n_cross_ft) {
-  const double contact2 = 4.0 * radius * radius;
-  std::int64_t beyond = 0;
+// Which pairs of one block touch (1) or not (0); the springs of those that do not are zeroed.
+// All lanes alike, so it vectorises.
+RHEODRUM_SIMD __attribute__((noinline)) inline void touching_in_block(const ParticleArrays p, double lz,
+                                                                      double contact2, const std::uint32_t* first,
+                                                                      const std::uint32_t* partner, Vec3* springs,
+                                                                      std::uint32_t* touches) {
 #pragma GCC ivdep
   for (std::int64_t k = 0; k < pair_block; ++k) {
-    const std::size_t i = first[k], j = partner[k];
-    const Vec3 d = pair_separation(p, lz, i, j);
-    const double r2 = dot(d, d);
-    const bool touches = r2 < contact2;
-    const ContactKinematics c = pair_kinematics(p, i, j, d, std::sqrt(r2), radius);
-    beyond += touches & (c.overlap > limit);
-    Vec3 spring = springs[k];
-    const ContactForce f = law.evaluate(c, spring);
-    springs[k] = select(touches, spring, Vec3{});
-    force[k] = select(touches, f.force, Vec3{});
-    n_cross_ft[k] = select(touches, cross(c.n, f.tangential), Vec3{});
+    const Vec3 d = pair_separation(p, lz, first[k], partner[k]);
+    const bool t = dot(d, d) < contact2;
+    touches[k] = t;
+    springs[k] = select(t, springs[k], Vec3{});
   }
-  return beyond;
 }
 
-// Pairs k0 .. k1 in whole blocks; a last, partial block goes through a full block of scratch
-// copies (its spare lanes repeat its last pair), so it runs the same code.
-template <class Evaluator>
-__attribute__((always_inline)) inline std::int64_t pair_forces_all_lanes(const ParticleData& pd, NeighbourList& nl,
-                                                                          const Evaluator& law, const PairLoopInput& in,
-                                                                          std::int64_t k0, std::int64_t k1,
-                                                                          PairForceBuffers& out) {
-  const ParticleArrays p(pd);
-  const Evaluator local_law = law;  // a copy that no store in the loop can alias either
-  const double lz = nl.length_z();
-  const std::uint32_t* first = nl.first().data();
-  const std::uint32_t* partner = nl.partner().data();
-  Vec3* springs = nl.springs().data();
-  Vec3* force = out.force.data();
-  Vec3* n_cross_ft = out.n_cross_ft.data();
-  std::int64_t beyond = 0, k = k0;
-  for (; k + pair_block <= k1; k += pair_block)
-    beyond += pair_block_all_lanes(p, lz, local_law, in.radius, in.overlap_limit, first + k, partner + k, springs + k,
-                                   force + k, n_cross_ft + k);
-  if (k < k1) {
+// Appends the touching pairs among k0 .. k1 to pair[n ..] (the counting is a select, not a branch).
+RHEODRUM_SIMD inline void pack_touching(const ParticleArrays& p, double lz, double contact2,
+                                        const std::uint32_t* first, const std::uint32_t* partner, Vec3* springs,
+                                        std::int64_t k0, std::int64_t k1, std::uint32_t* pair, std::int64_t& n) {
+  std::uint32_t touches[pair_block];
+  const auto append = [&](std::int64_t k, std::int64_t count) {
+    for (std::int64_t l = 0; l < count; ++l) {
+      pair[n] = static_cast<std::uint32_t>(k + l);
+      n += touches[l];
+    }
+  };
+  std::int64_t k = k0;
+  for (; k + pair_block <= k1; k += pair_block) {
+    touching_in_block(p, lz, contact2, first + k, partner + k, springs + k, touches);
+    append(k, pair_block);
+  }
+  if (k < k1) {  // the last, partial block: its spare lanes repeat its last pair
     std::uint32_t f[pair_block], j[pair_block];
-    Vec3 s[pair_block], fo[pair_block], t[pair_block];
+    Vec3 s[pair_block];
     for (std::int64_t l = 0; l < pair_block; ++l) {
       const std::int64_t m = std::min(k + l, k1 - 1);
       f[l] = first[m];
       j[l] = partner[m];
       s[l] = springs[m];
     }
-    beyond += pair_block_all_lanes(p, lz, local_law, in.radius, in.overlap_limit, f, j, s, fo, t);
-    for (std::int64_t l = 0; k + l < k1; ++l) {
-      springs[k + l] = s[l];
-      force[k + l] = fo[l];
-      n_cross_ft[k + l] = t[l];
-    }
+    touching_in_block(p, lz, contact2, f, j, s, touches);
+    for (std::int64_t l = 0; k + l < k1; ++l) springs[k + l] = s[l];
+    append(k, k1 - k);
+  }
+}
+
+// The law for one block of contacts (pair: their pairs), every lane alike, so that the compiler
+// runs 4 contacts per instruction; spring, force and n × f_t written to the block's slots.
+template <class Evaluator>
+RHEODRUM_SIMD __attribute__((noinline)) std::int64_t contacts_in_block(
+    const ParticleArrays p, double lz, const Evaluator law, double radius, double limit, const std::uint32_t* first,
+    const std::uint32_t* partner, const Vec3* springs, const std::uint32_t* pair, Vec3* spring, Vec3* force,
+    Vec3* n_cross_ft) {
+  std::int64_t beyond = 0;
+#pragma GCC ivdep
+  for (std::int64_t m = 0; m < pair_block; ++m) {
+    const std::uint32_t k = pair[m];
+    const std::size_t i = first[k], j = partner[k];
+    const Vec3 d = pair_separation(p, lz, i, j);
+    const ContactKinematics c = pair_kinematics(p, i, j, d, std::sqrt(dot(d, d)), radius);
+    beyond += c.overlap > limit;
+    Vec3 s = springs[k];
+    const ContactForce f = law.evaluate(c, s);
+    const Vec3 t = cross(c.n, f.tangential);
+    // Stored component by component: a whole-struct store does not vectorise.
+    spring[m] = Vec3{s.x, s.y, s.z};
+    force[m] = Vec3{f.force.x, f.force.y, f.force.z};
+    n_cross_ft[m] = Vec3{t.x, t.y, t.z};
   }
   return beyond;
 }
 
-#if defined(__x86_64__)
-// The all-lanes loop compiled for x86-64-v3 (AVX2, FMA), chosen at run time where the CPU has
-// it. Its results differ from the portable loop's in the last bits (fused multiply-adds); on
-// one machine every run, at any thread count, takes the same loop.
+// The pairs of chunks c0 .. c1: first which touch (about a third), packed in pair order into
+// the slots from the first pair on; then the law over those alone, in blocks. (Evaluating every
+// listed pair with selects spent two thirds of the law's time on pairs that do not touch.)
+// The springs go back to their pairs at the end. Its results differ from the skipping loop's
+// in the last bits (fused multiply-adds); on one machine every run, at any thread count,
+// takes the same loop.
 template <class Evaluator>
-__attribute__((target("arch=x86-64-v3"))) std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl,
-                                                                         const Evaluator& law, const PairLoopInput& in,
-                                                                         std::int64_t k0, std::int64_t k1,
-                                                                         PairForceBuffers& out) {
-  return pair_forces_all_lanes(pd, nl, law, in, k0, k1, out);
+RHEODRUM_SIMD std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
+                                            const PairLoopInput& in, std::size_t c0, std::size_t c1,
+                                            PairForceBuffers& out) {
+  const ParticleArrays p(pd);
+  const Evaluator local_law = law;  // a copy that no store in the loops can alias
+  const double lz = nl.length_z();
+  const double contact2 = 4.0 * in.radius * in.radius;
+  const std::uint32_t* first = nl.first().data();
+  const std::uint32_t* partner = nl.partner().data();
+  const std::uint32_t* start = nl.start().data();
+  const std::uint32_t* chunk = nl.chunk_start().data();
+  Vec3* springs = nl.springs().data();
+  const std::int64_t base = start[chunk[c0]];
+  std::uint32_t* pair = out.pair.data() + base;
+
+  std::int64_t n = 0;  // contacts so far
+  for (std::size_t c = c0; c < c1; ++c) {
+    out.contact_begin[c] = static_cast<std::uint32_t>(base + n);
+    pack_touching(p, lz, contact2, first, partner, springs, start[chunk[c]], start[chunk[c + 1]], pair, n);
+    out.contact_end[c] = static_cast<std::uint32_t>(base + n);
+  }
+
+  Vec3* spring = out.spring.data() + base;
+  Vec3* force = out.force.data() + base;
+  Vec3* n_cross_ft = out.n_cross_ft.data() + base;
+  std::int64_t beyond = 0, m = 0;
+  for (; m + pair_block <= n; m += pair_block)
+    beyond += contacts_in_block(p, lz, local_law, in.radius, in.overlap_limit, first, partner, springs, pair + m,
+                                spring + m, force + m, n_cross_ft + m);
+  if (m < n) {  // the last, partial block: its spare lanes repeat the last contact
+    std::uint32_t c[pair_block];
+    Vec3 s[pair_block], f[pair_block], t[pair_block];
+    for (std::int64_t l = 0; l < pair_block; ++l) c[l] = pair[std::min(m + l, n - 1)];
+    beyond += contacts_in_block(p, lz, local_law, in.radius, in.overlap_limit, first, partner, springs, c, s, f, t);
+    for (std::int64_t l = 0; m + l < n; ++l) {
+      spring[m + l] = s[l];
+      force[m + l] = f[l];
+      n_cross_ft[m + l] = t[l];
+    }
+  }
+  for (std::int64_t c = 0; c < n; ++c) springs[pair[c]] = spring[c];
+  return beyond;
 }
+
 inline bool cpu_has_simd_pair_loop() {
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
 #else
 template <class Evaluator>
 std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
-                              const PairLoopInput& in, std::int64_t k0, std::int64_t k1, PairForceBuffers& out) {
-  return pair_forces_skipping(pd, nl, law, in, k0, k1, out);
+                              const PairLoopInput& in, std::size_t c0, std::size_t c1, PairForceBuffers& out) {
+  return pair_forces_skipping(pd, nl, law, in, c0, c1, out);
 }
 inline bool cpu_has_simd_pair_loop() { return false; }
 #endif
+
+// Adds the forces of chunk c's contacts to both members: force on the first, its opposite on
+// the second, n × f_t on both.
+inline void add_chunk_forces(const NeighbourList& nl, std::size_t c, PairForceBuffers& out) {
+  const std::uint32_t* first = nl.first().data();
+  const std::uint32_t* partner = nl.partner().data();
+  Vec3* f = out.particle_force.data();
+  Vec3* t = out.particle_n_cross_ft.data();
+  for (std::uint32_t m = out.contact_begin[c]; m < out.contact_end[c]; ++m) {
+    const std::uint32_t k = out.pair[m], i = first[k], j = partner[k];
+    f[i] += out.force[m];
+    f[j] -= out.force[m];
+    t[i] += out.n_cross_ft[m];
+    t[j] += out.n_cross_ft[m];
+  }
+}
 
 // The worst overlap among pairs k0 .. k1, looked for only once a loop has counted one.
 inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& nl, double radius, double limit,
@@ -192,26 +283,41 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
   return worst;
 }
 
+// The pair forces summed per particle into out.particle_force and out.particle_n_cross_ft.
+// ranges: over particles (the caller rebalances them); each thread takes the chunks that start
+// in its range.
 template <class Evaluator>
 Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
-                            PairForceBuffers& out, ThreadRanges& ranges) {  // ranges: the caller rebalances
-  const std::size_t npairs = nl.pair_count();
-  out.force.resize(npairs);
-  out.n_cross_ft.resize(npairs);
-  const auto& start = nl.start();
+                            PairForceBuffers& out, ThreadRanges& ranges) {
+  const auto& chunk = nl.chunk_start();
+  out.resize(nl.pair_count(), nl.chunk_count(), pd.size());
   const bool simd = cpu_has_simd_pair_loop();
   Offence worst;
 
 #pragma omp parallel
   {
-    const double started = omp_get_wtime();
+    double started = omp_get_wtime();
     const auto [begin, end] = ranges.range();
-    const std::int64_t k0 = start[begin], k1 = start[end];
-    const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, k0, k1, out)
-                                     : pair_forces_skipping(pd, nl, law, in, k0, k1, out);
-    ranges.record(omp_get_wtime() - started);
+    const auto first_chunk_from = [&](std::size_t particle) {  // chunk_count() if none starts there or later
+      return static_cast<std::size_t>(std::lower_bound(chunk.begin(), chunk.end() - 1, particle) - chunk.begin());
+    };
+    const std::size_t c0 = first_chunk_from(begin), c1 = first_chunk_from(end);
+    std::fill(out.particle_force.begin() + chunk[c0], out.particle_force.begin() + chunk[c1], Vec3{});
+    std::fill(out.particle_n_cross_ft.begin() + chunk[c0], out.particle_n_cross_ft.begin() + chunk[c1], Vec3{});
+    const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, c0, c1, out)
+                                     : pair_forces_skipping(pd, nl, law, in, c0, c1, out);
+    double busy = omp_get_wtime() - started;
+    for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour) {
+#pragma omp barrier
+      started = omp_get_wtime();
+      for (std::size_t c = c0; c < c1; ++c)
+        if (c % NeighbourList::chunk_colours == colour) add_chunk_forces(nl, c, out);
+      busy += omp_get_wtime() - started;
+    }
+    ranges.record(busy);
     if (beyond > 0) {
-      const Offence local = worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, k0, k1);
+      const Offence local = worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, nl.start()[chunk[c0]],
+                                                     nl.start()[chunk[c1]]);
 #pragma omp critical(rheodrum_offence)
       worst.merge(local);
     }

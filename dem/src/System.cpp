@@ -74,32 +74,20 @@ void System::compute_forces(bool kick) {
 }
 
 void System::gather(bool kick) {
-  // Per particle, in a fixed order: weight, wall, pairs as first member, pairs as second.
+  // Per particle: weight, wall, then the pair forces (summed in a fixed order by the pair loop).
   const double a = p_.bead_radius();
   const Vec3 weight = p_.bead_mass() * p_.gravity;
   const double half_dt_m = 0.5 * p_.dt / p_.bead_mass();
   const double half_dt_I = 0.5 * p_.dt / p_.bead_inertia();
-  const auto& start = nl_.start();
-  const auto& second_start = nl_.second_start();
-  const auto& second = nl_.second_pairs();
-  const Vec3* pf = pair_buf_.force.data();
-  const Vec3* pt = pair_buf_.n_cross_ft.data();
+  const Vec3* pf = pair_buf_.particle_force.data();
+  const Vec3* pt = pair_buf_.particle_n_cross_ft.data();
 #pragma omp parallel
   {
     const double started = omp_get_wtime();
     const auto [begin, end] = particle_ranges_.range();
     for (std::size_t i = begin; i < end; ++i) {
-      Vec3 f = weight + wall_buf_.force[i];
-      Vec3 nft{};
-      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-        f += pf[k];
-        nft += pt[k];
-      }
-      for (std::uint32_t e = second_start[i]; e < second_start[i + 1]; ++e) {
-        f -= pf[second[e]];
-        nft += pt[second[e]];
-      }
-      const Vec3 t = wall_buf_.torque[i] - a * nft;
+      const Vec3 f = weight + wall_buf_.force[i] + pf[i];
+      const Vec3 t = wall_buf_.torque[i] - a * pt[i];
       pd_.force.set(i, f);
       pd_.torque.set(i, t);
       if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
@@ -186,18 +174,13 @@ void System::report_blow_up(const Offence& o, const char* what) const {
 }
 
 std::vector<ContactRecord> System::contacts() const {
+  // The pair loop's contacts, chunk by chunk: in pair order.
   std::vector<ContactRecord> out;
-  const auto& start = nl_.start();
-  const auto& partner = nl_.partner();
   const ParticleArrays p(pd_);
-  const double contact2 = p_.bead_diameter * p_.bead_diameter;
-  for (std::size_t i = 0; i + 1 < start.size(); ++i)
-    for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      // The pair loop's own test (its vectorised form may round r² differently by one ulp)
-      const std::uint32_t j = partner[k];
-      const Vec3 b = pair_separation(p, nl_.length_z(), i, j);
-      if (!(dot(b, b) < contact2)) continue;
-      out.push_back({pd_.id[i], pd_.id[j], pair_buf_.force[k], b});
+  for (std::size_t c = 0; c < nl_.chunk_count(); ++c)
+    for (std::uint32_t m = pair_buf_.contact_begin[c]; m < pair_buf_.contact_end[c]; ++m) {
+      const std::uint32_t k = pair_buf_.pair[m], i = nl_.first()[k], j = nl_.partner()[k];
+      out.push_back({pd_.id[i], pd_.id[j], pair_buf_.force[m], pair_separation(p, nl_.length_z(), i, j)});
     }
   for (std::size_t i = 0; i < pd_.size(); ++i)
     if (wall_buf_.touching[i]) out.push_back({pd_.id[i], -1, wall_buf_.force[i], pd_.position.get(i) - wall_buf_.contact_point[i]});

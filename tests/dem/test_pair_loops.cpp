@@ -1,6 +1,7 @@
-// The two forms of the pair loop (skipping the pairs that do not touch; evaluating every listed
-// pair with SIMD selects) give the same forces and springs, and the SIMD form gives the same
-// bits however the pairs are split between threads.
+// The two forms of the pair loop (skipping the pairs that do not touch; packing the contacts
+// and evaluating them with SIMD) give the same forces and springs, the SIMD form gives the same
+// bits however the chunks are split between threads, and the chunks let both members of every
+// pair receive its force without two chunks of one colour writing the same particle.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,18 +53,26 @@ ContactLaw glass_law() {
   return ContactLaw(p, true, 5e-6);
 }
 
+// Each listed pair's force and n × f_t (zeros where it does not touch), and the springs after.
 struct PairResult {
-  PairForceBuffers out;
-  std::vector<Vec3> springs;
+  std::vector<Vec3> force, n_cross_ft, springs;
 };
 
+// Runs loop over chunk ranges bounds[t] .. bounds[t+1], as threads would.
 template <class Loop>
-PairResult run(const Loop& loop, const std::vector<std::int64_t>& bounds) {
+PairResult run(const Loop& loop, const std::vector<std::size_t>& bounds) {
   PairState s;
+  PairForceBuffers out;
+  out.resize(s.nl.pair_count(), s.nl.chunk_count(), s.pd.size());
+  for (std::size_t t = 0; t + 1 < bounds.size(); ++t) loop(s, out, bounds[t], bounds[t + 1]);
   PairResult r;
-  r.out.force.resize(s.nl.pair_count());
-  r.out.n_cross_ft.resize(s.nl.pair_count());
-  for (std::size_t t = 0; t + 1 < bounds.size(); ++t) loop(s, r.out, bounds[t], bounds[t + 1]);
+  r.force.assign(s.nl.pair_count(), Vec3{});
+  r.n_cross_ft.assign(s.nl.pair_count(), Vec3{});
+  for (std::size_t c = 0; c < s.nl.chunk_count(); ++c)
+    for (std::uint32_t m = out.contact_begin[c]; m < out.contact_end[c]; ++m) {
+      r.force[out.pair[m]] = out.force[m];
+      r.n_cross_ft[out.pair[m]] = out.n_cross_ft[m];
+    }
   r.springs = s.nl.springs();
   return r;
 }
@@ -73,35 +82,36 @@ TEST(PairLoops, SimdAndSkippingLoopsAgree) {
   const ContactLaw law = glass_law();
   const PairLoopInput in{0.5 * d, 0.05 * d};
   const auto n = static_cast<std::int64_t>(PairState().nl.pair_count());
+  const std::size_t chunks = PairState().nl.chunk_count();
   const PairResult skip = run(
-      [&](PairState& s, PairForceBuffers& out, std::int64_t a, std::int64_t b) {
+      [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b) {
         pair_forces_skipping(s.pd, s.nl, law, in, a, b, out);
       },
-      {0, n});
+      {0, chunks});
   const PairResult simd = run(
-      [&](PairState& s, PairForceBuffers& out, std::int64_t a, std::int64_t b) {
+      [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b) {
         pair_forces_simd(s.pd, s.nl, law, in, a, b, out);
       },
-      {0, n});
+      {0, chunks});
 
   const PairState s;
   int touching = 0, sliding = 0, sticking = 0;
   for (std::int64_t k = 0; k < n; ++k) {
-    const Vec3 f = skip.out.force[k];
+    const Vec3 f = skip.force[k];
     const Vec3 b = pair_separation(ParticleArrays(s.pd), lz, s.nl.first()[k], s.nl.partner()[k]);
     if (!(dot(b, b) < d * d)) {  // not touching: exact zeros in both, history over
       EXPECT_EQ(norm(f), 0.0) << "pair " << k;
-      EXPECT_EQ(norm(simd.out.force[k]), 0.0) << "pair " << k;
+      EXPECT_EQ(norm(simd.force[k]), 0.0) << "pair " << k;
       EXPECT_EQ(norm(simd.springs[k]), 0.0) << "pair " << k;
       continue;
     }
     ++touching;
     const double scale = norm(f) + 1e-12;  // a separating contact may carry no force
-    EXPECT_LT(norm(simd.out.force[k] - f), 1e-12 * scale) << "pair " << k;
-    EXPECT_LT(norm(simd.out.n_cross_ft[k] - skip.out.n_cross_ft[k]), 1e-12 * scale) << "pair " << k;
+    EXPECT_LT(norm(simd.force[k] - f), 1e-12 * scale) << "pair " << k;
+    EXPECT_LT(norm(simd.n_cross_ft[k] - skip.n_cross_ft[k]), 1e-12 * scale) << "pair " << k;
     EXPECT_LT(norm(simd.springs[k] - skip.springs[k]), 1e-12 * norm(skip.springs[k]) + 1e-20) << "pair " << k;
     // Both branches of the Coulomb law must be exercised: |f_t| = |n × f_t| against μ f_n.
-    const double fn = dot(f, (1.0 / norm(b)) * b), ft = norm(skip.out.n_cross_ft[k]);
+    const double fn = dot(f, (1.0 / norm(b)) * b), ft = norm(skip.n_cross_ft[k]);
     const double cone = law.parameters().mu * fn;
     sliding += fn > 0 && ft > (1 - 1e-9) * cone;
     sticking += fn > 0 && ft < 0.99 * cone;
@@ -115,19 +125,85 @@ TEST(PairLoops, SimdLoopGivesTheSameBitsForAnySplitBetweenThreads) {
   if (!cpu_has_simd_pair_loop()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   const ContactLaw law = glass_law();
   const PairLoopInput in{0.5 * d, 0.05 * d};
-  const auto n = static_cast<std::int64_t>(PairState().nl.pair_count());
-  const auto loop = [&](PairState& s, PairForceBuffers& out, std::int64_t a, std::int64_t b) {
+  const std::size_t chunks = PairState().nl.chunk_count();
+  ASSERT_GE(chunks, 6u) << "the state should have several chunks to split";
+  const auto loop = [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b) {
     pair_forces_simd(s.pd, s.nl, law, in, a, b, out);
   };
-  const PairResult whole = run(loop, {0, n});
+  const PairResult whole = run(loop, {0, chunks});
   const auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     return std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
   };
-  for (std::int64_t cut = 1; cut < n; cut += 11) {
-    const PairResult split = run(loop, {0, cut, std::min(cut + 27, n), n});
-    ASSERT_TRUE(same(split.out.force, whole.out.force)) << "threads split at pair " << cut;
-    ASSERT_TRUE(same(split.out.n_cross_ft, whole.out.n_cross_ft)) << "threads split at pair " << cut;
-    ASSERT_TRUE(same(split.springs, whole.springs)) << "threads split at pair " << cut;
+  for (std::size_t cut = 1; cut < chunks; ++cut) {
+    const PairResult split = run(loop, {0, cut, std::min(cut + 2, chunks), chunks});
+    ASSERT_TRUE(same(split.force, whole.force)) << "threads split at chunk " << cut;
+    ASSERT_TRUE(same(split.n_cross_ft, whole.n_cross_ft)) << "threads split at chunk " << cut;
+    ASSERT_TRUE(same(split.springs, whole.springs)) << "threads split at chunk " << cut;
+  }
+}
+
+// The chunk invariant the colour-by-colour sums rely on, and the sums themselves: each
+// particle receives the force of each of its pairs once, with the sign of its role.
+TEST(PairLoops, ChunksAddEveryPairForceToBothMembers) {
+  PairState s;
+  const auto& chunk = s.nl.chunk_start();
+  ASSERT_EQ(chunk.front(), 0u);
+  ASSERT_EQ(chunk.back(), s.pd.size());
+  const auto chunk_of = [&](std::uint32_t p) {
+    return static_cast<std::size_t>(std::upper_bound(chunk.begin(), chunk.end(), p) - chunk.begin()) - 1;
+  };
+  for (std::size_t k = 0; k < s.nl.pair_count(); ++k) {
+    const std::size_t ci = chunk_of(s.nl.first()[k]), cj = chunk_of(s.nl.partner()[k]);
+    ASSERT_LT(cj - ci, NeighbourList::chunk_colours) << "pair " << k << ": chunks " << ci << ", " << cj;
+  }
+
+  const ContactLaw law = glass_law();
+  const PairLoopInput in{0.5 * d, 0.05 * d};
+  ThreadRanges ranges;
+  ranges.prepare(s.pd.size());
+  PairForceBuffers out;
+  PairState before;  // the same state: its springs before the loop
+  compute_pair_forces(s.pd, s.nl, law, in, out, ranges);
+  std::vector<Vec3> f(s.pd.size()), t(s.pd.size());
+  for (std::size_t k = 0; k < before.nl.pair_count(); ++k) {  // one contact at a time, the law's own way
+    const std::uint32_t i = before.nl.first()[k], j = before.nl.partner()[k];
+    const Vec3 b = pair_separation(ParticleArrays(before.pd), lz, i, j);
+    if (!(dot(b, b) < d * d)) continue;
+    const ContactKinematics c = pair_kinematics(ParticleArrays(before.pd), i, j, b, norm(b), in.radius);
+    Vec3 spring = before.nl.springs()[k];
+    const ContactForce cf = law.evaluate(c, spring);
+    f[i] += cf.force;
+    f[j] -= cf.force;
+    t[i] += cross(c.n, cf.tangential);
+    t[j] += cross(c.n, cf.tangential);
+  }
+  double scale = 0;
+  for (const Vec3& v : f) scale = std::max(scale, norm(v));
+  for (std::size_t p = 0; p < s.pd.size(); ++p) {
+    EXPECT_LT(norm(out.particle_force[p] - f[p]), 1e-12 * scale) << "particle " << p;
+    EXPECT_LT(norm(out.particle_n_cross_ft[p] - t[p]), 1e-12 * scale) << "particle " << p;
+  }
+
+  // Two and three threads, with uneven ranges: the same sums to the bit.
+  for (const int threads : {2, 3}) {
+    const int was = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    PairState again;
+    ThreadRanges uneven;
+    uneven.prepare(again.pd.size());
+    PairForceBuffers o;
+    for (int step = 0; step < 3; ++step) {  // moves the bounds off the equal split
+      PairState fresh;
+      compute_pair_forces(fresh.pd, fresh.nl, law, in, o, uneven);
+      uneven.rebalance();
+    }
+    compute_pair_forces(again.pd, again.nl, law, in, o, uneven);
+    omp_set_num_threads(was);
+    const auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+    };
+    EXPECT_TRUE(same(o.particle_force, out.particle_force)) << threads << " threads";
+    EXPECT_TRUE(same(o.particle_n_cross_ft, out.particle_n_cross_ft)) << threads << " threads";
   }
 }
 
