@@ -2,6 +2,7 @@
 add_library(rheodrum_dem STATIC
   src/CaseConfig.cpp
   src/Checkpoint.cpp
+  src/Drift.cpp
   src/Hdf5File.cpp
   src/LatticeFill.cpp
   src/NeighbourList.cpp
@@ -26,3 +27,6 @@ install(TARGETS dem RUNTIME DESTINATION bin)
 # The pair loop vectorises only if a square root need not set errno and a select need not keep
 # a floating-point trap of the branch it replaces (neither is ever looked at here).
 set_source_files_properties(src/System.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# Drift.cpp: no contracted multiply-adds, so that its vector and scalar code give the same bits
+# (Drift.hpp); no errno or traps, so that its selects vectorise.
+set_source_files_properties(src/Drift.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")

@@ -61,11 +61,13 @@ void NeighbourList::build(const VecArray& p) {
     for (std::size_t i = 0; i < n; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  // Visit the 27 cells around particle i, calling f(j) for every j > i within the cutoff. The
-  // three cells of a row along x are consecutive in the cell order, so their members are one
-  // range: 9 ranges per particle instead of 27 (cells hold about 1.5 beads, so the per-cell
-  // bookkeeping was most of the search).
-  const auto for_neighbours = [&](std::size_t i, auto&& f) {
+  // Visit the 27 cells around particle i, calling f(j, listed) for every particle j there, with
+  // listed = j > i and within the cutoff (a value, not a branch: which candidates pass is
+  // unpredictable, and a mispredicted branch per candidate was most of the search). The three
+  // cells of a row along x are consecutive in the cell order, so their members are one range:
+  // 9 ranges per particle instead of 27 (cells hold about 1.5 beads, so the per-cell bookkeeping
+  // was most of the search before).
+  const auto for_candidates = [&](std::size_t i, auto&& f) {
     const std::int64_t c = cell_of_[i];
     const std::int64_t ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
     const std::int64_t jx0 = std::max<std::int64_t>(ix - 1, 0), jx1 = std::min<std::int64_t>(ix + 1, nx - 1);
@@ -78,10 +80,9 @@ void NeighbourList::build(const VecArray& p) {
         const std::size_t row = static_cast<std::size_t>((jz * ny + jy) * nx);
         for (std::uint32_t m = cell_start_[row + jx0]; m < cell_start_[row + jx1 + 1]; ++m) {
           const std::uint32_t j = cell_members_[m];
-          if (j <= i) continue;
           const double ddx = xi - p.x[j], ddy = yi - p.y[j];
           const double ddz = min_image_z(zi - p.z[j]);
-          if (ddx * ddx + ddy * ddy + ddz * ddz < rc2) f(j);
+          f(j, (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc2));
         }
       }
     }
@@ -97,9 +98,9 @@ void NeighbourList::build(const VecArray& p) {
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
     std::uint32_t* slot = candidates_.data() + i * slots;
-    for_neighbours(i, [&](std::uint32_t j) {
-      if (count < slots) slot[count] = j;
-      ++count;
+    for_candidates(i, [&](std::uint32_t j, bool listed) {
+      slot[std::min(count, slots - 1)] = j;  // past the slots: the second pass lists them
+      count += listed;
     });
     start[i + 1] = count;
   }
@@ -113,7 +114,9 @@ void NeighbourList::build(const VecArray& p) {
       std::copy_n(candidates_.data() + i * slots, count, partner.begin() + start[i]);
     } else {
       std::uint32_t k = start[i];
-      for_neighbours(i, [&](std::uint32_t j) { partner[k++] = j; });
+      for_candidates(i, [&](std::uint32_t j, bool listed) {
+        if (listed) partner[k++] = j;
+      });
     }
     std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
     // Carry the contact history over from the previous list (both lists are sorted by j).

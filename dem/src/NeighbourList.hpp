@@ -16,8 +16,6 @@ class NeighbourList {
 
   // True when some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const VecArray& position) const;
-  // The same test for a largest squared displacement the caller has already found.
-  bool exceeds_half_skin(double max_d2) const { return ref_.size() == 0 || max_d2 > 0.25 * skin_ * skin_; }
   // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
   void build(const VecArray& position);
   // The same after the beads were renumbered (new bead k is old bead order[k]): the springs

@@ -1,5 +1,6 @@
 #include "System.hpp"
 
+#include "Drift.hpp"
 #include "SpatialOrder.hpp"
 
 #include <cmath>
@@ -103,45 +104,29 @@ void System::step() {
   const double dt = p_.dt, lz = p_.length_z;
   const double half_dt_m = 0.5 * dt / p_.bead_mass();
   const double half_dt_I = 0.5 * dt / p_.bead_inertia();
-  auto& x = pd_.position;
-  auto& v = pd_.velocity;
-  auto& w = pd_.angular_velocity;
-  const auto& f = pd_.force;
-  const auto& t = pd_.torque;
+  const auto& x = pd_.position;
+  const auto& v = pd_.velocity;
+  const auto& w = pd_.angular_velocity;
   const VecArray& ref = nl_.reference_positions();
   const std::size_t n = pd_.size();
   if (ref.size() != n) throw std::logic_error("System::step before System::initialise");
 
-  // First half kick and drift; on the way, the largest displacement since the list was built
-  // and whether anything became non-finite (caught before it reaches the neighbour list).
-  double max_d2 = 0;
-  bool finite = true;
+  // First half kick and drift; on the way, whether a particle moved beyond half the skin since
+  // the list was built and whether anything became non-finite (caught before it reaches the
+  // neighbour list).
+  const DriftInput in{dt, half_dt_m, half_dt_I, lz, 0.25 * nl_.skin() * nl_.skin()};
+  std::int64_t beyond = 0, non_finite = 0;
   prepare_ranges();
-#pragma omp parallel reduction(max : max_d2) reduction(&& : finite)
+#pragma omp parallel reduction(+ : beyond, non_finite)
   {
     const double started = omp_get_wtime();
     const auto [begin, end] = particle_ranges_.range();
-    for (std::size_t i = begin; i < end; ++i) {
-      v.x[i] += half_dt_m * f.x[i];
-      v.y[i] += half_dt_m * f.y[i];
-      v.z[i] += half_dt_m * f.z[i];
-      w.x[i] += half_dt_I * t.x[i];
-      w.y[i] += half_dt_I * t.y[i];
-      w.z[i] += half_dt_I * t.z[i];
-      x.x[i] += dt * v.x[i];
-      x.y[i] += dt * v.y[i];
-      double z = x.z[i] + dt * v.z[i];
-      if (z >= lz) z -= lz;
-      else if (z < 0) z += lz;
-      x.z[i] = z;
-      const double dx = x.x[i] - ref.x[i], dy = x.y[i] - ref.y[i], dz = nl_.min_image_z(z - ref.z[i]);
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      max_d2 = std::max(max_d2, d2);
-      finite = finite && std::isfinite(d2 + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]);
-    }
+    const DriftCounts c = kick_and_drift(pd_, ref, in, begin, end);
+    beyond += c.beyond_half_skin;
+    non_finite += c.non_finite;
     particle_ranges_.record(omp_get_wtime() - started);
   }
-  if (!finite) {
+  if (non_finite > 0) {
     Offence bad;
     for (std::size_t i = 0; i < n && !bad.any(); ++i)
       if (!std::isfinite(x.x[i] + x.y[i] + x.z[i] + v.x[i] + v.y[i] + v.z[i] + w.x[i] + w.y[i] + w.z[i]))
@@ -149,7 +134,7 @@ void System::step() {
     report_blow_up(bad, "non-finite");
   }
 
-  if (nl_.exceeds_half_skin(max_d2)) build_list();
+  if (beyond > 0) build_list();
   wall_angle_ += wall_.omega() * dt;
   ++step_;
   compute_forces(true);

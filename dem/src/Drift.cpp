@@ -1,0 +1,75 @@
+#include "Drift.hpp"
+
+#include "NeighbourList.hpp"
+
+namespace rheodrum {
+
+namespace {
+
+// Counts, not a largest displacement or a flag: integer sums vectorise, a max of doubles does not.
+__attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, const VecArray& ref,
+                                                             const DriftInput& in, std::size_t begin,
+                                                             std::size_t end) {
+  double *x = pd.position.x.data(), *y = pd.position.y.data(), *z = pd.position.z.data();
+  double *vx = pd.velocity.x.data(), *vy = pd.velocity.y.data(), *vz = pd.velocity.z.data();
+  double *wx = pd.angular_velocity.x.data(), *wy = pd.angular_velocity.y.data(), *wz = pd.angular_velocity.z.data();
+  const double *fx = pd.force.x.data(), *fy = pd.force.y.data(), *fz = pd.force.z.data();
+  const double *tx = pd.torque.x.data(), *ty = pd.torque.y.data(), *tz = pd.torque.z.data();
+  const double *rx = ref.x.data(), *ry = ref.y.data(), *rz = ref.z.data();
+  const double dt = in.dt, hm = in.half_dt_m, hI = in.half_dt_I, lz = in.length_z, limit2 = in.half_skin2;
+  std::int64_t beyond = 0, bad = 0;
+#pragma GCC ivdep
+  for (std::size_t i = begin; i < end; ++i) {
+    const double ux = vx[i] + hm * fx[i], uy = vy[i] + hm * fy[i], uz = vz[i] + hm * fz[i];
+    const double ox = wx[i] + hI * tx[i], oy = wy[i] + hI * ty[i], oz = wz[i] + hI * tz[i];
+    vx[i] = ux;
+    vy[i] = uy;
+    vz[i] = uz;
+    wx[i] = ox;
+    wy[i] = oy;
+    wz[i] = oz;
+    const double px = x[i] + dt * ux, py = y[i] + dt * uy;
+    double pz = z[i] + dt * uz;
+    pz = pz >= lz ? pz - lz : pz;
+    pz = pz < 0 ? pz + lz : pz;
+    x[i] = px;
+    y[i] = py;
+    z[i] = pz;
+    const double dx = px - rx[i], dy = py - ry[i], dz = NeighbourList::min_image(pz - rz[i], lz);
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    beyond += d2 > limit2;
+    const double s = d2 + ux + uy + uz + ox + oy + oz;
+    bad += !(s - s == 0.0);  // inf - inf and NaN - NaN are NaN
+  }
+  return {beyond, bad};
+}
+
+#if defined(__x86_64__)
+__attribute__((target("arch=x86-64-v3"))) DriftCounts drift_simd(ParticleData& pd, const VecArray& ref,
+                                                                 const DriftInput& in, std::size_t begin,
+                                                                 std::size_t end) {
+  return drift_loop(pd, ref, in, begin, end);
+}
+bool cpu_has_simd_drift() { return __builtin_cpu_supports("avx2"); }
+#else
+DriftCounts drift_simd(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
+                       std::size_t end) {
+  return drift_loop(pd, ref, in, begin, end);
+}
+bool cpu_has_simd_drift() { return false; }
+#endif
+
+DriftCounts drift_portable(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
+                           std::size_t end) {
+  return drift_loop(pd, ref, in, begin, end);
+}
+
+}  // namespace
+
+DriftCounts kick_and_drift(ParticleData& pd, const VecArray& reference, const DriftInput& in, std::size_t begin,
+                           std::size_t end) {
+  static const bool simd = cpu_has_simd_drift();
+  return simd ? drift_simd(pd, reference, in, begin, end) : drift_portable(pd, reference, in, begin, end);
+}
+
+}  // namespace rheodrum
