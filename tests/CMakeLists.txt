@@ -11,6 +11,7 @@ add_executable(dem_tests
   dem/test_thread_ranges.cpp
   dem/test_pair_loops.cpp
   dem/test_spatial_order.cpp
+  dem/test_neighbour_list.cpp
 )
 target_link_libraries(dem_tests PRIVATE rheodrum_dem GTest::gtest_main)
 # The pair loops are instantiated here too: with System.cpp's flags, so that the test runs the

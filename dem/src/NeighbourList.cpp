@@ -91,16 +91,16 @@ void NeighbourList::build(const VecArray& p) {
   // One search pass into fixed-size slots per particle (a sphere has few neighbours within
   // 1 + skin diameters), a second only for particles that overflow; parallel over i and
   // independent of the thread count.
-  constexpr std::uint32_t slots = 24;
-  candidates_.resize(n * slots);
+  constexpr std::uint32_t slots = 24;  // and one more, written by candidates once the slots are full
+  candidates_.resize(n * (slots + 1));
   std::vector<std::uint32_t> start(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
-    std::uint32_t* slot = candidates_.data() + i * slots;
+    std::uint32_t* slot = candidates_.data() + i * (slots + 1);
     for_candidates(i, [&](std::uint32_t j, bool listed) {
-      slot[std::min(count, slots - 1)] = j;  // past the slots: the second pass lists them
-      count += listed;
+      slot[std::min(count, slots)] = j;  // a candidate not listed is overwritten by the next
+      count += listed;                    // (beyond the slots: the second pass lists them)
     });
     start[i + 1] = count;
   }
@@ -111,7 +111,7 @@ void NeighbourList::build(const VecArray& p) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t count = start[i + 1] - start[i];
     if (count <= slots) {
-      std::copy_n(candidates_.data() + i * slots, count, partner.begin() + start[i]);
+      std::copy_n(candidates_.data() + i * (slots + 1), count, partner.begin() + start[i]);
     } else {
       std::uint32_t k = start[i];
       for_candidates(i, [&](std::uint32_t j, bool listed) {
