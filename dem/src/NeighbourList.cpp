@@ -20,7 +20,11 @@ bool NeighbourList::needs_rebuild(const VecArray& p) const {
   return moved;
 }
 
-void NeighbourList::build(const VecArray& p) {
+void NeighbourList::build(const VecArray& p) { build_pairs(p, nullptr); }
+
+void NeighbourList::build(const VecArray& p, const std::vector<std::uint32_t>& order) { build_pairs(p, &order); }
+
+void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32_t>* order) {
   const std::size_t n = p.size();
   const double rc = cutoff_ + skin_;
   const double rc2 = rc * rc;
@@ -107,6 +111,9 @@ void NeighbourList::build(const VecArray& p) {
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
   std::vector<std::uint32_t> partner(start[n]);
   std::vector<Vec3> springs(start[n]);
+  // New particle i was particle old_of(i) of the previous list (when there was one).
+  const bool carry = start_.size() == n + 1;
+  const auto old_of = [order](std::uint32_t i) { return order ? (*order)[i] : i; };
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t count = start[i + 1] - start[i];
@@ -119,14 +126,19 @@ void NeighbourList::build(const VecArray& p) {
       });
     }
     std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
-    // Carry the contact history over from the previous list (both lists are sorted by j).
-    if (start_.size() == n + 1) {
-      std::uint32_t o = start_[i];
+    // Carry the contact history over from the previous list: a pair's spring is its first
+    // member's view, so it turns round where renumbering made the members change places.
+    if (carry)
       for (std::uint32_t m = start[i]; m < start[i + 1]; ++m) {
-        while (o < start_[i + 1] && pair_j_[o] < partner[m]) ++o;
-        if (o < start_[i + 1] && pair_j_[o] == partner[m]) springs[m] = springs_[o];
+        const std::uint32_t a = old_of(static_cast<std::uint32_t>(i)), b = old_of(partner[m]);
+        const std::uint32_t f = std::min(a, b), g = std::max(a, b);
+        const auto begin = pair_j_.begin() + start_[f], end = pair_j_.begin() + start_[f + 1];
+        const auto o = std::lower_bound(begin, end, g);
+        if (o != end && *o == g) {
+          const Vec3 s = springs_[static_cast<std::size_t>(o - pair_j_.begin())];
+          springs[m] = a < b ? s : -s;
+        }
       }
-    }
   }
   start_ = std::move(start);
   pair_j_ = std::move(partner);
@@ -134,45 +146,6 @@ void NeighbourList::build(const VecArray& p) {
   ref_ = p;
   ++rebuilds_;
   build_member_lists();
-}
-
-void NeighbourList::build(const VecArray& p, const std::vector<std::uint32_t>& order) {
-  renumber_pairs(order);
-  build(p);
-}
-
-void NeighbourList::renumber_pairs(const std::vector<std::uint32_t>& order) {
-  const std::size_t n = order.size();
-  if (start_.size() != n + 1) return;  // no pairs yet: nothing to carry
-  new_of_old_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) new_of_old_[order[k]] = static_cast<std::uint32_t>(k);
-  // Count the pairs of each new first member, then place them; then sort each one's partners.
-  fill_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
-      ++fill_[std::min(new_of_old_[i], new_of_old_[pair_j_[k]]) + 1];
-  for (std::size_t i = 0; i < n; ++i) fill_[i + 1] += fill_[i];
-  std::vector<std::uint32_t> start(fill_);
-  renumbered_j_.resize(pair_j_.size());
-  renumbered_springs_.resize(pair_j_.size());
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      const std::uint32_t a = new_of_old_[i], b = new_of_old_[pair_j_[k]];
-      const std::uint32_t slot = fill_[std::min(a, b)]++;
-      renumbered_j_[slot] = std::max(a, b);
-      renumbered_springs_[slot] = a < b ? springs_[k] : -springs_[k];
-    }
-  for (std::size_t i = 0; i < n; ++i) {
-    // Insertion sort: a bead has a handful of pairs.
-    for (std::uint32_t k = start[i] + 1; k < start[i + 1]; ++k)
-      for (std::uint32_t m = k; m > start[i] && renumbered_j_[m - 1] > renumbered_j_[m]; --m) {
-        std::swap(renumbered_j_[m - 1], renumbered_j_[m]);
-        std::swap(renumbered_springs_[m - 1], renumbered_springs_[m]);
-      }
-  }
-  start_ = std::move(start);
-  pair_j_.swap(renumbered_j_);
-  springs_.swap(renumbered_springs_);
 }
 
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,

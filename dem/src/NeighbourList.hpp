@@ -62,8 +62,8 @@ class NeighbourList {
  private:
   void build_member_lists();
   void build_chunks();
-  // The old pairs and springs under the new numbers, sorted as build() expects to find them.
-  void renumber_pairs(const std::vector<std::uint32_t>& order);
+  // order: null, or the renumbering (new particle k is old particle (*order)[k]).
+  void build_pairs(const VecArray& position, const std::vector<std::uint32_t>* order);
 
   double cutoff_, skin_, lz_;
   std::size_t rebuilds_ = 0, generation_ = 0;
@@ -72,9 +72,7 @@ class NeighbourList {
   std::vector<Vec3> springs_;
   std::vector<std::uint32_t> chunk_start_{0};
   // Scratch, kept to avoid allocation on each rebuild.
-  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
-  std::vector<std::uint32_t> new_of_old_, renumbered_j_;
-  std::vector<Vec3> renumbered_springs_;
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_;
 };
 
 }  // namespace rheodrum

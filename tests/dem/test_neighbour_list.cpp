@@ -43,7 +43,9 @@ std::map<std::pair<std::uint32_t, std::uint32_t>, int> listed_pairs(const Neighb
   for (std::uint32_t i = 0; i + 1 < nl.start().size(); ++i)
     for (std::uint32_t k = nl.start()[i]; k < nl.start()[i + 1]; ++k) {
       EXPECT_EQ(nl.first()[k], i);
-      if (k > nl.start()[i]) EXPECT_LT(nl.partner()[k - 1], nl.partner()[k]) << "partners of " << i << " ascend";
+      if (k > nl.start()[i]) {
+        EXPECT_LT(nl.partner()[k - 1], nl.partner()[k]) << "partners of " << i << " ascend";
+      }
       ++pairs[{i, nl.partner()[k]}];
     }
   return pairs;
@@ -59,8 +61,11 @@ TEST(NeighbourList, ListsEveryPairWithinReachOnce) {
     const auto listed = listed_pairs(nl);
     EXPECT_EQ(listed, expected) << "skin " << skin / d << " d";
     std::size_t most = 0;
-    for (std::size_t i = 0; i + 1 < nl.start().size(); ++i) most = std::max<std::size_t>(most, nl.start()[i + 1] - nl.start()[i]);
-    if (skin > d) EXPECT_GT(most, 30u) << "the dense case should overflow the slots";
+    for (std::size_t i = 0; i + 1 < nl.start().size(); ++i)
+      most = std::max<std::size_t>(most, nl.start()[i + 1] - nl.start()[i]);
+    if (skin > d) {
+      EXPECT_GT(most, 30u) << "the dense case should overflow the slots";
+    }
   }
 }
 
@@ -78,7 +83,8 @@ TEST(NeighbourList, SpringsFollowTheirPairsAcrossRebuildsAndRenumbering) {
   NeighbourList nl(d, 0.2 * d, lz);
   nl.build(p);
   const auto label = [&] {
-    for (std::uint32_t k = 0; k < nl.pair_count(); ++k) nl.springs()[k] = spring_of(id[nl.first()[k]], id[nl.partner()[k]]);
+    for (std::uint32_t k = 0; k < nl.pair_count(); ++k)
+      nl.springs()[k] = spring_of(id[nl.first()[k]], id[nl.partner()[k]]);
   };
   const auto check = [&](const char* what) {
     std::size_t carried = 0;
