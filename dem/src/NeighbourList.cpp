@@ -20,6 +20,48 @@ bool NeighbourList::needs_rebuild(const VecArray& p) const {
   return moved;
 }
 
+void NeighbourList::bin(const VecArray& p) {
+  const std::size_t n = p.size();
+  const double rc = cutoff_ + skin_;
+  // The particles' bounding box in x, y; the periodic length in z.
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  if (n > 0) {
+    const auto [x0, x1] = std::minmax_element(p.x.begin(), p.x.end());
+    const auto [y0, y1] = std::minmax_element(p.y.begin(), p.y.end());
+    xmin = *x0, xmax = *x1, ymin = *y0, ymax = *y1;
+  }
+  const auto cells_along = [rc](double extent) {
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(extent / rc) + 1);
+  };
+  nx_ = cells_along(xmax - xmin), ny_ = cells_along(ymax - ymin);
+  nz_ = static_cast<std::int64_t>(lz_ / rc);
+  if (nz_ < 3)
+    throw std::invalid_argument("periodic length " + std::to_string(lz_) +
+                                " m is shorter than 3 neighbour cutoffs (" + std::to_string(3 * rc) + " m)");
+  const double cz = lz_ / static_cast<double>(nz_);
+  const std::size_t ncell = static_cast<std::size_t>(nx_ * ny_ * nz_);
+
+  // Counting sort into cells, x slowest, z fastest; members of a cell stay in index order.
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i] - xmin) / rc), 0, nx_ - 1);
+    const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y[i] - ymin) / rc), 0, ny_ - 1);
+    const auto iz = std::clamp<std::int64_t>(static_cast<std::int64_t>(p.z[i] / cz), 0, nz_ - 1);
+    cell_of_[i] = static_cast<std::uint32_t>((ix * ny_ + iy) * nz_ + iz);
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_members_.resize(n);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cell_members_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+void NeighbourList::order_by_cells(const VecArray& p, std::vector<std::uint32_t>& order) {
+  bin(p);
+  order = cell_members_;
+}
+
 void NeighbourList::build(const VecArray& p) { build_pairs(p, nullptr); }
 
 void NeighbourList::build(const VecArray& p, const std::vector<std::uint32_t>& order) { build_pairs(p, &order); }
@@ -28,66 +70,41 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
   const std::size_t n = p.size();
   const double rc = cutoff_ + skin_;
   const double rc2 = rc * rc;
+  bin(p);
+  const std::int64_t nx = nx_, ny = ny_, nz = nz_;
+  // Stored in cell order (order_by_cells), a particle's partners of higher index lie in its own
+  // row of cells along z or in the rows after it: half of the 9 rows are searched.
+  const bool half = std::is_sorted(cell_of_.begin(), cell_of_.end());
 
-  // Cell grid: the particles' bounding box in x, y; the periodic length in z.
-  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
-  if (n > 0) {
-    xmin = *std::min_element(p.x.begin(), p.x.end());
-    xmax = *std::max_element(p.x.begin(), p.x.end());
-    ymin = *std::min_element(p.y.begin(), p.y.end());
-    ymax = *std::max_element(p.y.begin(), p.y.end());
-  }
-  const auto cells_along = [rc](double extent) {
-    return std::max<std::int64_t>(1, static_cast<std::int64_t>(extent / rc) + 1);
-  };
-  const std::int64_t nx = cells_along(xmax - xmin), ny = cells_along(ymax - ymin);
-  const std::int64_t nz = static_cast<std::int64_t>(lz_ / rc);
-  if (nz < 3)
-    throw std::invalid_argument("periodic length " + std::to_string(lz_) +
-                                " m is shorter than 3 neighbour cutoffs (" + std::to_string(3 * rc) + " m)");
-  const double cz = lz_ / static_cast<double>(nz);
-  const std::size_t ncell = static_cast<std::size_t>(nx * ny * nz);
-
-  // Counting sort of particles into cells; members of a cell stay in index order.
-  cell_of_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i] - xmin) / rc), 0, nx - 1);
-    const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y[i] - ymin) / rc), 0, ny - 1);
-    const auto iz = std::clamp<std::int64_t>(static_cast<std::int64_t>(p.z[i] / cz), 0, nz - 1);
-    cell_of_[i] = static_cast<std::uint32_t>((iz * ny + iy) * nx + ix);
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_members_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_members_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  }
-
-  // Visit the 27 cells around particle i, calling f(j, listed) for every particle j there, with
+  // Visit the cells around particle i, calling f(j, listed) for every particle j there, with
   // listed = j > i and within the cutoff (a value, not a branch: which candidates pass is
   // unpredictable, and a mispredicted branch per candidate was most of the search). The three
-  // cells of a row along x are consecutive in the cell order, so their members are one range:
-  // 9 ranges per particle instead of 27 (cells hold about 1.5 beads, so the per-cell bookkeeping
-  // was most of the search before).
+  // cells of a row along z are consecutive in the cell order (but where the row wraps round
+  // the periodic length), so their members are one range: 9 rows per particle instead of 27
+  // cells (cells hold about 1.5 beads, so the per-cell bookkeeping was most of the search
+  // before), 5 in cell order.
   const auto for_candidates = [&](std::size_t i, auto&& f) {
     const std::int64_t c = cell_of_[i];
-    const std::int64_t ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
-    const std::int64_t jx0 = std::max<std::int64_t>(ix - 1, 0), jx1 = std::min<std::int64_t>(ix + 1, nx - 1);
+    const std::int64_t iz = c % nz, iy = (c / nz) % ny, ix = c / (nz * ny);
+    // The row's cells iz-1 .. iz+1 as one or two ranges of consecutive cells.
+    std::int64_t z0[2] = {iz - 1, 0}, z1[2] = {iz + 1, -1};
+    if (iz == 0) z0[0] = 0, z0[1] = nz - 1, z1[1] = nz - 1;
+    if (iz == nz - 1) z1[0] = nz - 1, z1[1] = 0;
     const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-    for (std::int64_t dz = -1; dz <= 1; ++dz) {
-      const std::int64_t jz = (iz + dz + nz) % nz;
+    for (std::int64_t dx = half ? 0 : -1; dx <= 1; ++dx) {
+      const std::int64_t jx = ix + dx;
+      if (jx < 0 || jx >= nx) continue;
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         const std::int64_t jy = iy + dy;
-        if (jy < 0 || jy >= ny) continue;
-        const std::size_t row = static_cast<std::size_t>((jz * ny + jy) * nx);
-        for (std::uint32_t m = cell_start_[row + jx0]; m < cell_start_[row + jx1 + 1]; ++m) {
-          const std::uint32_t j = cell_members_[m];
-          const double ddx = xi - p.x[j], ddy = yi - p.y[j];
-          const double ddz = min_image_z(zi - p.z[j]);
-          f(j, (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc2));
-        }
+        if (jy < 0 || jy >= ny || (half && dx == 0 && dy < 0)) continue;
+        const std::size_t row = static_cast<std::size_t>((jx * ny + jy) * nz);
+        for (int r = 0; r < 2; ++r)
+          for (std::uint32_t m = cell_start_[row + z0[r]]; m < cell_start_[row + z1[r] + 1]; ++m) {
+            const std::uint32_t j = cell_members_[m];
+            const double ddx = xi - p.x[j], ddy = yi - p.y[j];
+            const double ddz = min_image_z(zi - p.z[j]);
+            f(j, (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc2));
+          }
       }
     }
   };

@@ -16,6 +16,13 @@ class NeighbourList {
 
   // True when some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const VecArray& position) const;
+  // The order in which to store the particles for the next build (new particle k = old
+  // order[k]): by the cells of its search, x slowest, then y, then z (periodic). Neighbours then
+  // sit near each other in memory, the two threads' halves of the beads are the drum's left and
+  // right halves, sharing one face (cells along z first would give each half two periodic faces
+  // to share: measured -11 % at 2 threads, against +15 % for this order), and the build
+  // searches half the cells.
+  void order_by_cells(const VecArray& position, std::vector<std::uint32_t>& order);
   // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
   void build(const VecArray& position);
   // The same after the beads were renumbered (new bead k is old bead order[k]): the springs
@@ -64,6 +71,7 @@ class NeighbourList {
   void build_chunks();
   // order: null, or the renumbering (new particle k is old particle (*order)[k]).
   void build_pairs(const VecArray& position, const std::vector<std::uint32_t>* order);
+  void bin(const VecArray& position);  // the cells of the search
 
   double cutoff_, skin_, lz_;
   std::size_t rebuilds_ = 0, generation_ = 0;
@@ -72,7 +80,8 @@ class NeighbourList {
   std::vector<Vec3> springs_;
   std::vector<std::uint32_t> chunk_start_{0};
   // Scratch, kept to avoid allocation on each rebuild.
-  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_;
+  std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;  // cells
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
 };
 
 }  // namespace rheodrum

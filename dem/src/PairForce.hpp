@@ -283,45 +283,53 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
   return worst;
 }
 
-// The pair forces summed per particle into out.particle_force and out.particle_n_cross_ft.
-// ranges: over particles (the caller rebalances them); each thread takes the chunks that start
-// in its range.
+// The pair forces summed per particle into out.particle_force and out.particle_n_cross_ft, run
+// by every thread of a team (after out.resize for the list): each thread takes the chunks that
+// start in its range of particles, computes their contacts, runs `also` on its chunks'
+// particles (other per-particle work whose cost the same ranges should balance), then adds the
+// forces colour by colour. The sums are complete once the team has passed a barrier after
+// this; worst collects the overlaps beyond the limit. ranges: the caller rebalances them.
+template <class Evaluator, class Also>
+void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
+                         PairForceBuffers& out, ThreadRanges& ranges, Offence& worst, const Also& also) {
+  const auto& chunk = nl.chunk_start();
+  static const bool simd = cpu_has_simd_pair_loop();
+  double started = omp_get_wtime();
+  const auto [begin, end] = ranges.range();
+  const auto first_chunk_from = [&](std::size_t particle) {  // chunk_count() if none starts there or later
+    return static_cast<std::size_t>(std::lower_bound(chunk.begin(), chunk.end() - 1, particle) - chunk.begin());
+  };
+  const std::size_t c0 = first_chunk_from(begin), c1 = first_chunk_from(end);
+  std::fill(out.particle_force.begin() + chunk[c0], out.particle_force.begin() + chunk[c1], Vec3{});
+  std::fill(out.particle_n_cross_ft.begin() + chunk[c0], out.particle_n_cross_ft.begin() + chunk[c1], Vec3{});
+  const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, c0, c1, out)
+                                   : pair_forces_skipping(pd, nl, law, in, c0, c1, out);
+  Offence local = also(std::size_t{chunk[c0]}, std::size_t{chunk[c1]});
+  double busy = omp_get_wtime() - started;
+  for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour) {
+#pragma omp barrier
+    started = omp_get_wtime();
+    for (std::size_t c = c0; c < c1; ++c)
+      if (c % NeighbourList::chunk_colours == colour) add_chunk_forces(nl, c, out);
+    busy += omp_get_wtime() - started;
+  }
+  ranges.record(busy);
+  if (beyond > 0) local.merge(worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, nl.start()[chunk[c0]],
+                                                 nl.start()[chunk[c1]]));
+  if (local.any()) {
+#pragma omp critical(rheodrum_offence)
+    worst.merge(local);
+  }
+}
+
+// The same as a parallel region of its own.
 template <class Evaluator>
 Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
                             PairForceBuffers& out, ThreadRanges& ranges) {
-  const auto& chunk = nl.chunk_start();
   out.resize(nl.pair_count(), nl.chunk_count(), pd.size());
-  const bool simd = cpu_has_simd_pair_loop();
   Offence worst;
-
 #pragma omp parallel
-  {
-    double started = omp_get_wtime();
-    const auto [begin, end] = ranges.range();
-    const auto first_chunk_from = [&](std::size_t particle) {  // chunk_count() if none starts there or later
-      return static_cast<std::size_t>(std::lower_bound(chunk.begin(), chunk.end() - 1, particle) - chunk.begin());
-    };
-    const std::size_t c0 = first_chunk_from(begin), c1 = first_chunk_from(end);
-    std::fill(out.particle_force.begin() + chunk[c0], out.particle_force.begin() + chunk[c1], Vec3{});
-    std::fill(out.particle_n_cross_ft.begin() + chunk[c0], out.particle_n_cross_ft.begin() + chunk[c1], Vec3{});
-    const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, c0, c1, out)
-                                     : pair_forces_skipping(pd, nl, law, in, c0, c1, out);
-    double busy = omp_get_wtime() - started;
-    for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour) {
-#pragma omp barrier
-      started = omp_get_wtime();
-      for (std::size_t c = c0; c < c1; ++c)
-        if (c % NeighbourList::chunk_colours == colour) add_chunk_forces(nl, c, out);
-      busy += omp_get_wtime() - started;
-    }
-    ranges.record(busy);
-    if (beyond > 0) {
-      const Offence local = worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, nl.start()[chunk[c0]],
-                                                     nl.start()[chunk[c1]]);
-#pragma omp critical(rheodrum_offence)
-      worst.merge(local);
-    }
-  }
+  pair_forces_in_team(pd, nl, law, in, out, ranges, worst, [](std::size_t, std::size_t) { return Offence{}; });
   return worst;
 }
 

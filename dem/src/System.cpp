@@ -1,7 +1,6 @@
 #include "System.hpp"
 
 #include "Drift.hpp"
-#include "SpatialOrder.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -46,58 +45,66 @@ void System::prepare_ranges() {
 
 void System::build_list() {
   if (!p_.sort_particles) return nl_.build(pd_.position);
-  spatial_order(pd_.position, p_.bead_diameter + p_.skin, p_.length_z, order_, order_count_);
+  nl_.order_by_cells(pd_.position, order_);
   pd_.reorder(order_, scratch_, id_scratch_);
   reorder(wall_springs_, order_, spring_scratch_);
   nl_.build(pd_.position, order_);
 }
 
 void System::compute_forces(bool kick) {
+  // One parallel region: the pair loop (with the wall loop on the same ranges, so that the two
+  // are balanced together), then, once every pair force is summed, the gather.
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
-  Offence worst = compute_pair_forces(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_);
-  if (p_.wall) {
-    if (near_wall_generation_ != nl_.generation()) {
-      find_beads_near_wall(nl_.reference_positions(), wall_, a, nl_.skin(), near_wall_, wall_buf_);
-      near_wall_generation_ = nl_.generation();
-    }
-    worst.merge(compute_wall_forces(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, particle_ranges_, near_wall_));
-  } else {
+  if (p_.wall && near_wall_generation_ != nl_.generation()) {
+    find_beads_near_wall(nl_.reference_positions(), wall_, a, nl_.skin(), near_wall_, wall_buf_);
+    near_wall_generation_ = nl_.generation();
+  }
+  if (!p_.wall) {
     wall_buf_.force.assign(pd_.size(), Vec3{});
     wall_buf_.torque.assign(pd_.size(), Vec3{});
     wall_buf_.touching.assign(pd_.size(), 0);
   }
+  pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size());
+  const auto wall_forces = [&](std::size_t begin, std::size_t end) {
+    return p_.wall ? wall_forces_between(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, near_wall_, begin, end)
+                   : Offence{};
+  };
+  Offence worst;
+#pragma omp parallel
+  {
+    pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, worst, wall_forces);
+#pragma omp barrier
+    if (!worst.any()) gather(kick);
+  }
   if (worst.any()) report_blow_up(worst, "overlap");
-  gather(kick);
-  // Each set of ranges on the times of the loops that used it (pairs; wall, gather, drift).
+  // Each set of ranges on the times of the loops that used it (pairs and wall; drift, gather).
   pair_ranges_.rebalance();
   particle_ranges_.rebalance();
 }
 
 void System::gather(bool kick) {
   // Per particle: weight, wall, then the pair forces (summed in a fixed order by the pair loop).
+  // Run by each thread of the team on its range.
   const double a = p_.bead_radius();
   const Vec3 weight = p_.bead_mass() * p_.gravity;
   const double half_dt_m = 0.5 * p_.dt / p_.bead_mass();
   const double half_dt_I = 0.5 * p_.dt / p_.bead_inertia();
   const Vec3* pf = pair_buf_.particle_force.data();
   const Vec3* pt = pair_buf_.particle_n_cross_ft.data();
-#pragma omp parallel
-  {
-    const double started = omp_get_wtime();
-    const auto [begin, end] = particle_ranges_.range();
-    for (std::size_t i = begin; i < end; ++i) {
-      const Vec3 f = weight + wall_buf_.force[i] + pf[i];
-      const Vec3 t = wall_buf_.torque[i] - a * pt[i];
-      pd_.force.set(i, f);
-      pd_.torque.set(i, t);
-      if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
-        pd_.velocity.set(i, pd_.velocity.get(i) + half_dt_m * f);
-        pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
-      }
+  const double started = omp_get_wtime();
+  const auto [begin, end] = particle_ranges_.range();
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 f = weight + wall_buf_.force[i] + pf[i];
+    const Vec3 t = wall_buf_.torque[i] - a * pt[i];
+    pd_.force.set(i, f);
+    pd_.torque.set(i, t);
+    if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
+      pd_.velocity.set(i, pd_.velocity.get(i) + half_dt_m * f);
+      pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
     }
-    particle_ranges_.record(omp_get_wtime() - started);
   }
+  particle_ranges_.record(omp_get_wtime() - started);
 }
 
 void System::step() {

@@ -27,7 +27,7 @@ struct SystemParameters {
   double dt = 1.23e-6;
   double skin = 0.3e-3;              // Verlet skin [m]
   double overlap_limit_fraction = 0.05;  // of d: beyond it the run stops
-  bool sort_particles = false;       // renumber the beads in space order at list rebuilds (SpatialOrder.hpp)
+  bool sort_particles = false;       // renumber the beads in space order at list rebuilds (NeighbourList::order_by_cells)
 
   double bead_radius() const { return 0.5 * bead_diameter; }
   double bead_mass() const;
@@ -79,7 +79,7 @@ class System {
  private:
   // Forces and torques of the current state; with kick, also the second half kick.
   void compute_forces(bool kick);
-  void gather(bool kick);
+  void gather(bool kick);  // by each thread of a team
   void build_list();  // with the beads renumbered first, when sorting
   void prepare_ranges();
   [[noreturn]] void report_blow_up(const Offence& o, const char* what) const;
@@ -95,7 +95,7 @@ class System {
   std::vector<std::uint32_t> near_wall_;  // the beads the wall loop looks at (WallForce.hpp)
   std::size_t near_wall_generation_ = static_cast<std::size_t>(-1);  // the list generation they are for
   // Scratch of the renumbering, kept between rebuilds.
-  std::vector<std::uint32_t> order_, order_count_;
+  std::vector<std::uint32_t> order_;
   std::vector<double> scratch_;
   std::vector<std::int64_t> id_scratch_;
   std::vector<Vec3> spring_scratch_;

@@ -8,7 +8,6 @@
 #include "BlowUp.hpp"
 #include "DrumWall.hpp"
 #include "ParticleData.hpp"
-#include "ThreadRanges.hpp"
 
 namespace rheodrum {
 
@@ -37,38 +36,31 @@ inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall
   out.touching.assign(n, 0);
 }
 
+// The wall forces on the near beads among particles begin .. end (run by each thread of a team
+// on its own range); returns the worst overlap among them.
 template <class Evaluator>
-Offence compute_wall_forces(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
+Offence wall_forces_between(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
                             double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out,
-                            ThreadRanges& ranges, const std::vector<std::uint32_t>& near) {
+                            const std::vector<std::uint32_t>& near, std::size_t begin, std::size_t end) {
   Offence worst;
-#pragma omp parallel
-  {
-    Offence local;
-    const double started = omp_get_wtime();
-    const auto [begin, end] = ranges.range();  // those of the drift and the gather: the same caches
-    const auto first = std::lower_bound(near.begin(), near.end(), begin);
-    const auto last = std::lower_bound(first, near.end(), end);
-    for (auto it = first; it != last; ++it) {
-      const std::size_t i = *it;
-      WallContact c;
-      if (!wall.contact(pd.position.get(i), pd.velocity.get(i), pd.angular_velocity.get(i), radius, c)) {
-        springs[i] = Vec3{};
-        out.force[i] = Vec3{};
-        out.torque[i] = Vec3{};
-        out.touching[i] = 0;
-        continue;
-      }
-      if (c.kin.overlap > overlap_limit) local.consider(c.kin.overlap, static_cast<std::int64_t>(i), -1);
-      const ContactForce f = law.evaluate(c.kin, springs[i]);
-      out.force[i] = f.force;
-      out.torque[i] = cross(-radius * c.kin.n, f.tangential);
-      out.contact_point[i] = c.contact_point;
-      out.touching[i] = 1;
+  const auto first = std::lower_bound(near.begin(), near.end(), begin);
+  const auto last = std::lower_bound(first, near.end(), end);
+  for (auto it = first; it != last; ++it) {
+    const std::size_t i = *it;
+    WallContact c;
+    if (!wall.contact(pd.position.get(i), pd.velocity.get(i), pd.angular_velocity.get(i), radius, c)) {
+      springs[i] = Vec3{};
+      out.force[i] = Vec3{};
+      out.torque[i] = Vec3{};
+      out.touching[i] = 0;
+      continue;
     }
-    ranges.record(omp_get_wtime() - started);
-#pragma omp critical(rheodrum_offence)
-    worst.merge(local);
+    if (c.kin.overlap > overlap_limit) worst.consider(c.kin.overlap, static_cast<std::int64_t>(i), -1);
+    const ContactForce f = law.evaluate(c.kin, springs[i]);
+    out.force[i] = f.force;
+    out.torque[i] = cross(-radius * c.kin.n, f.tangential);
+    out.contact_point[i] = c.contact_point;
+    out.touching[i] = 1;
   }
   return worst;
 }

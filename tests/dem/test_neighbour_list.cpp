@@ -51,10 +51,23 @@ std::map<std::pair<std::uint32_t, std::uint32_t>, int> listed_pairs(const Neighb
   return pairs;
 }
 
+// Stored in any order (all 9 rows of cells searched) and in the list's cell order (5 rows).
+VecArray in_cell_order(const VecArray& p, double skin) {
+  NeighbourList nl(d, skin, lz);
+  std::vector<std::uint32_t> order;
+  nl.order_by_cells(p, order);
+  VecArray q;
+  q.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) q.set(k, p.get(order[k]));
+  return q;
+}
+
 TEST(NeighbourList, ListsEveryPairWithinReachOnce) {
   // Skin 0.1 d: a handful of partners each; skin 1.5 d: dozens, beyond the first pass's slots.
-  for (const double skin : {0.1 * d, 1.5 * d}) {
-    const VecArray p = cloud(900, 3);
+  for (const double skin : {0.1 * d, 1.5 * d})
+  for (const bool sorted : {false, true}) {
+    SCOPED_TRACE(sorted ? "in cell order" : "in random order");
+    const VecArray p = sorted ? in_cell_order(cloud(900, 3), skin) : cloud(900, 3);
     NeighbourList nl(d, skin, lz);
     nl.build(p);
     const auto expected = brute_force_pairs(p, d + skin);
