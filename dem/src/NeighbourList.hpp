@@ -49,7 +49,7 @@ class NeighbourList {
   // one colour (c mod chunk_colours) therefore add forces to disjoint particles and can do so in
   // parallel, colour after colour: each particle's sum then has a fixed order, whatever the
   // threads. They follow from the pairs alone (a restored list has the same chunks).
-  static constexpr std::size_t chunk_colours = 4;
+  static constexpr std::size_t chunk_colours = 2;
   const std::vector<std::uint32_t>& chunk_start() const { return chunk_start_; }
   std::size_t chunk_count() const { return chunk_start_.size() - 1; }
 

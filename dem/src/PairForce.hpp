@@ -22,20 +22,20 @@ namespace rheodrum {
 struct PairForceBuffers {
   std::vector<std::uint32_t> pair;  // per slot: the contact's pair
   std::vector<Vec3> force;          // per slot: on the first member
-  std::vector<Vec3> n_cross_ft;     // per slot: n × f_t; the torque on either member is -radius · this
+  std::vector<Vec3> torque;         // per slot: on either member, -radius n × f_t
   std::vector<Vec3> spring;         // per slot: the SIMD loop's scratch
   std::vector<std::uint32_t> contact_begin, contact_end;  // per chunk
-  std::vector<Vec3> particle_force, particle_n_cross_ft;  // per particle: the sums over its contacts
+  std::vector<Vec3> particle_force, particle_torque;  // per particle: the sums over its contacts
 
   void resize(std::size_t pairs, std::size_t chunks, std::size_t particles) {
     pair.resize(pairs);
     force.resize(pairs);
-    n_cross_ft.resize(pairs);
+    torque.resize(pairs);
     spring.resize(pairs);
     contact_begin.resize(chunks);
     contact_end.resize(chunks);
     particle_force.resize(particles);
-    particle_n_cross_ft.resize(particles);
+    particle_torque.resize(particles);
   }
 };
 
@@ -102,7 +102,7 @@ std::int64_t pair_forces_skipping(const ParticleData& pd, NeighbourList& nl, con
       const ContactForce f = law.evaluate(ck, springs[k]);
       out.pair[n] = k;
       out.force[n] = f.force;
-      out.n_cross_ft[n] = cross(ck.n, f.tangential);
+      out.torque[n] = cross(-in.radius * ck.n, f.tangential);
       ++n;
     }
     out.contact_end[c] = n;
@@ -167,12 +167,12 @@ RHEODRUM_SIMD inline void pack_touching(const ParticleArrays& p, double lz, doub
 }
 
 // The law for one block of contacts (pair: their pairs), every lane alike, so that the compiler
-// runs 4 contacts per instruction; spring, force and n × f_t written to the block's slots.
+// runs 4 contacts per instruction; spring, force and torque written to the block's slots.
 template <class Evaluator>
 RHEODRUM_SIMD __attribute__((noinline)) std::int64_t contacts_in_block(
     const ParticleArrays p, double lz, const Evaluator law, double radius, double limit, const std::uint32_t* first,
     const std::uint32_t* partner, const Vec3* springs, const std::uint32_t* pair, Vec3* spring, Vec3* force,
-    Vec3* n_cross_ft) {
+    Vec3* torque) {
   std::int64_t beyond = 0;
 #pragma GCC ivdep
   for (std::int64_t m = 0; m < pair_block; ++m) {
@@ -183,11 +183,11 @@ RHEODRUM_SIMD __attribute__((noinline)) std::int64_t contacts_in_block(
     beyond += c.overlap > limit;
     Vec3 s = springs[k];
     const ContactForce f = law.evaluate(c, s);
-    const Vec3 t = cross(c.n, f.tangential);
+    const Vec3 t = cross(-radius * c.n, f.tangential);
     // Stored component by component: a whole-struct store does not vectorise.
     spring[m] = Vec3{s.x, s.y, s.z};
     force[m] = Vec3{f.force.x, f.force.y, f.force.z};
-    n_cross_ft[m] = Vec3{t.x, t.y, t.z};
+    torque[m] = Vec3{t.x, t.y, t.z};
   }
   return beyond;
 }
@@ -223,11 +223,11 @@ RHEODRUM_SIMD std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourLis
 
   Vec3* spring = out.spring.data() + base;
   Vec3* force = out.force.data() + base;
-  Vec3* n_cross_ft = out.n_cross_ft.data() + base;
+  Vec3* torque = out.torque.data() + base;
   std::int64_t beyond = 0, m = 0;
   for (; m + pair_block <= n; m += pair_block)
     beyond += contacts_in_block(p, lz, local_law, in.radius, in.overlap_limit, first, partner, springs, pair + m,
-                                spring + m, force + m, n_cross_ft + m);
+                                spring + m, force + m, torque + m);
   if (m < n) {  // the last, partial block: its spare lanes repeat the last contact
     std::uint32_t c[pair_block];
     Vec3 s[pair_block], f[pair_block], t[pair_block];
@@ -236,7 +236,7 @@ RHEODRUM_SIMD std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourLis
     for (std::int64_t l = 0; m + l < n; ++l) {
       spring[m + l] = s[l];
       force[m + l] = f[l];
-      n_cross_ft[m + l] = t[l];
+      torque[m + l] = t[l];
     }
   }
   for (std::int64_t c = 0; c < n; ++c) springs[pair[c]] = spring[c];
@@ -256,18 +256,18 @@ inline bool cpu_has_simd_pair_loop() { return false; }
 #endif
 
 // Adds the forces of chunk c's contacts to both members: force on the first, its opposite on
-// the second, n × f_t on both.
+// the second, the torque on both.
 inline void add_chunk_forces(const NeighbourList& nl, std::size_t c, PairForceBuffers& out) {
   const std::uint32_t* first = nl.first().data();
   const std::uint32_t* partner = nl.partner().data();
   Vec3* f = out.particle_force.data();
-  Vec3* t = out.particle_n_cross_ft.data();
+  Vec3* t = out.particle_torque.data();
   for (std::uint32_t m = out.contact_begin[c]; m < out.contact_end[c]; ++m) {
     const std::uint32_t k = out.pair[m], i = first[k], j = partner[k];
     f[i] += out.force[m];
     f[j] -= out.force[m];
-    t[i] += out.n_cross_ft[m];
-    t[j] += out.n_cross_ft[m];
+    t[i] += out.torque[m];
+    t[j] += out.torque[m];
   }
 }
 
@@ -283,12 +283,13 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
   return worst;
 }
 
-// The pair forces summed per particle into out.particle_force and out.particle_n_cross_ft, run
-// by every thread of a team (after out.resize for the list): each thread takes the chunks that
-// start in its range of particles, computes their contacts, runs `also` on its chunks'
-// particles (other per-particle work whose cost the same ranges should balance), then adds the
-// forces colour by colour. The sums are complete once the team has passed a barrier after
-// this; worst collects the overlaps beyond the limit. ranges: the caller rebalances them.
+// The pair forces summed per particle into out.particle_force and out.particle_torque, run by
+// every thread of a team (after out.resize for the list): each thread takes the chunks that
+// start in its range of particles, zeroes their particles' sums, computes their contacts,
+// runs also(begin, end) on those particles (other per-particle work whose cost the same ranges
+// should balance; it may add to their sums first), then adds the pair forces colour by colour.
+// The sums are complete once the team has passed a barrier after this; worst collects the
+// overlaps beyond the limit. ranges: the caller rebalances them.
 template <class Evaluator, class Also>
 void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
                          PairForceBuffers& out, ThreadRanges& ranges, Offence& worst, const Also& also) {
@@ -301,7 +302,7 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
   };
   const std::size_t c0 = first_chunk_from(begin), c1 = first_chunk_from(end);
   std::fill(out.particle_force.begin() + chunk[c0], out.particle_force.begin() + chunk[c1], Vec3{});
-  std::fill(out.particle_n_cross_ft.begin() + chunk[c0], out.particle_n_cross_ft.begin() + chunk[c1], Vec3{});
+  std::fill(out.particle_torque.begin() + chunk[c0], out.particle_torque.begin() + chunk[c1], Vec3{});
   const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, c0, c1, out)
                                    : pair_forces_skipping(pd, nl, law, in, c0, c1, out);
   Offence local = also(std::size_t{chunk[c0]}, std::size_t{chunk[c1]});

@@ -62,12 +62,12 @@ void System::compute_forces(bool kick) {
   }
   if (!p_.wall) {
     wall_buf_.force.assign(pd_.size(), Vec3{});
-    wall_buf_.torque.assign(pd_.size(), Vec3{});
     wall_buf_.touching.assign(pd_.size(), 0);
   }
   pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size());
-  const auto wall_forces = [&](std::size_t begin, std::size_t end) {
-    return p_.wall ? wall_forces_between(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, near_wall_, begin, end)
+  const auto wall_forces = [&](std::size_t begin, std::size_t end) {  // the first terms of the sums
+    return p_.wall ? wall_forces_between(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, near_wall_, begin, end,
+                                         pair_buf_.particle_force.data(), pair_buf_.particle_torque.data())
                    : Offence{};
   };
   Offence worst;
@@ -84,19 +84,18 @@ void System::compute_forces(bool kick) {
 }
 
 void System::gather(bool kick) {
-  // Per particle: weight, wall, then the pair forces (summed in a fixed order by the pair loop).
-  // Run by each thread of the team on its range.
-  const double a = p_.bead_radius();
+  // Per particle: weight and contacts (wall, then pairs: summed in a fixed order by the pair
+  // loop). Run by each thread of the team on its range.
   const Vec3 weight = p_.bead_mass() * p_.gravity;
   const double half_dt_m = 0.5 * p_.dt / p_.bead_mass();
   const double half_dt_I = 0.5 * p_.dt / p_.bead_inertia();
   const Vec3* pf = pair_buf_.particle_force.data();
-  const Vec3* pt = pair_buf_.particle_n_cross_ft.data();
+  const Vec3* pt = pair_buf_.particle_torque.data();
   const double started = omp_get_wtime();
   const auto [begin, end] = particle_ranges_.range();
   for (std::size_t i = begin; i < end; ++i) {
-    const Vec3 f = weight + wall_buf_.force[i] + pf[i];
-    const Vec3 t = wall_buf_.torque[i] - a * pt[i];
+    const Vec3 f = weight + pf[i];
+    const Vec3 t = pt[i];
     pd_.force.set(i, f);
     pd_.torque.set(i, t);
     if (kick) {  // the second half kick of velocity Verlet, fused to save a pass

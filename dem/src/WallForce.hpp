@@ -11,9 +11,9 @@
 
 namespace rheodrum {
 
+// What the snapshots' contact lists need of the wall contacts.
 struct WallForceBuffers {
-  std::vector<Vec3> force;   // on the bead
-  std::vector<Vec3> torque;  // on the bead
+  std::vector<Vec3> force;  // on the bead
   std::vector<Vec3> contact_point;
   std::vector<unsigned char> touching;
 };
@@ -31,17 +31,17 @@ inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall
     if (reference.x[i] * reference.x[i] + reference.y[i] * reference.y[i] > from_axis * from_axis)
       near.push_back(static_cast<std::uint32_t>(i));
   out.force.assign(n, Vec3{});
-  out.torque.assign(n, Vec3{});
   out.contact_point.assign(n, Vec3{});
   out.touching.assign(n, 0);
 }
 
 // The wall forces on the near beads among particles begin .. end (run by each thread of a team
-// on its own range); returns the worst overlap among them.
+// on its own range), added to force_sum and torque_sum; returns the worst overlap among them.
 template <class Evaluator>
 Offence wall_forces_between(const ParticleData& pd, const DrumWall& wall, const Evaluator& law, double radius,
                             double overlap_limit, std::vector<Vec3>& springs, WallForceBuffers& out,
-                            const std::vector<std::uint32_t>& near, std::size_t begin, std::size_t end) {
+                            const std::vector<std::uint32_t>& near, std::size_t begin, std::size_t end,
+                            Vec3* force_sum, Vec3* torque_sum) {
   Offence worst;
   const auto first = std::lower_bound(near.begin(), near.end(), begin);
   const auto last = std::lower_bound(first, near.end(), end);
@@ -51,16 +51,16 @@ Offence wall_forces_between(const ParticleData& pd, const DrumWall& wall, const 
     if (!wall.contact(pd.position.get(i), pd.velocity.get(i), pd.angular_velocity.get(i), radius, c)) {
       springs[i] = Vec3{};
       out.force[i] = Vec3{};
-      out.torque[i] = Vec3{};
       out.touching[i] = 0;
       continue;
     }
     if (c.kin.overlap > overlap_limit) worst.consider(c.kin.overlap, static_cast<std::int64_t>(i), -1);
     const ContactForce f = law.evaluate(c.kin, springs[i]);
     out.force[i] = f.force;
-    out.torque[i] = cross(-radius * c.kin.n, f.tangential);
     out.contact_point[i] = c.contact_point;
     out.touching[i] = 1;
+    force_sum[i] += f.force;
+    torque_sum[i] += cross(-radius * c.kin.n, f.tangential);
   }
   return worst;
 }

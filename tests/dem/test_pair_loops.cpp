@@ -53,9 +53,9 @@ ContactLaw glass_law() {
   return ContactLaw(p, true, 5e-6);
 }
 
-// Each listed pair's force and n × f_t (zeros where it does not touch), and the springs after.
+// Each listed pair's force and torque (zeros where it does not touch), and the springs after.
 struct PairResult {
-  std::vector<Vec3> force, n_cross_ft, springs;
+  std::vector<Vec3> force, torque, springs;
 };
 
 // Runs loop over chunk ranges bounds[t] .. bounds[t+1], as threads would.
@@ -67,11 +67,11 @@ PairResult run(const Loop& loop, const std::vector<std::size_t>& bounds) {
   for (std::size_t t = 0; t + 1 < bounds.size(); ++t) loop(s, out, bounds[t], bounds[t + 1]);
   PairResult r;
   r.force.assign(s.nl.pair_count(), Vec3{});
-  r.n_cross_ft.assign(s.nl.pair_count(), Vec3{});
+  r.torque.assign(s.nl.pair_count(), Vec3{});
   for (std::size_t c = 0; c < s.nl.chunk_count(); ++c)
     for (std::uint32_t m = out.contact_begin[c]; m < out.contact_end[c]; ++m) {
       r.force[out.pair[m]] = out.force[m];
-      r.n_cross_ft[out.pair[m]] = out.n_cross_ft[m];
+      r.torque[out.pair[m]] = out.torque[m];
     }
   r.springs = s.nl.springs();
   return r;
@@ -108,10 +108,10 @@ TEST(PairLoops, SimdAndSkippingLoopsAgree) {
     ++touching;
     const double scale = norm(f) + 1e-12;  // a separating contact may carry no force
     EXPECT_LT(norm(simd.force[k] - f), 1e-12 * scale) << "pair " << k;
-    EXPECT_LT(norm(simd.n_cross_ft[k] - skip.n_cross_ft[k]), 1e-12 * scale) << "pair " << k;
+    EXPECT_LT(norm(simd.torque[k] - skip.torque[k]), 1e-12 * scale * in.radius) << "pair " << k;
     EXPECT_LT(norm(simd.springs[k] - skip.springs[k]), 1e-12 * norm(skip.springs[k]) + 1e-20) << "pair " << k;
-    // Both branches of the Coulomb law must be exercised: |f_t| = |n × f_t| against μ f_n.
-    const double fn = dot(f, (1.0 / norm(b)) * b), ft = norm(skip.n_cross_ft[k]);
+    // Both branches of the Coulomb law must be exercised: |f_t| = |torque| / radius against μ f_n.
+    const double fn = dot(f, (1.0 / norm(b)) * b), ft = norm(skip.torque[k]) / in.radius;
     const double cone = law.parameters().mu * fn;
     sliding += fn > 0 && ft > (1 - 1e-9) * cone;
     sticking += fn > 0 && ft < 0.99 * cone;
@@ -137,7 +137,7 @@ TEST(PairLoops, SimdLoopGivesTheSameBitsForAnySplitBetweenThreads) {
   for (std::size_t cut = 1; cut < chunks; ++cut) {
     const PairResult split = run(loop, {0, cut, std::min(cut + 2, chunks), chunks});
     ASSERT_TRUE(same(split.force, whole.force)) << "threads split at chunk " << cut;
-    ASSERT_TRUE(same(split.n_cross_ft, whole.n_cross_ft)) << "threads split at chunk " << cut;
+    ASSERT_TRUE(same(split.torque, whole.torque)) << "threads split at chunk " << cut;
     ASSERT_TRUE(same(split.springs, whole.springs)) << "threads split at chunk " << cut;
   }
 }
@@ -174,14 +174,14 @@ TEST(PairLoops, ChunksAddEveryPairForceToBothMembers) {
     const ContactForce cf = law.evaluate(c, spring);
     f[i] += cf.force;
     f[j] -= cf.force;
-    t[i] += cross(c.n, cf.tangential);
-    t[j] += cross(c.n, cf.tangential);
+    t[i] += cross(-in.radius * c.n, cf.tangential);
+    t[j] += cross(-in.radius * c.n, cf.tangential);
   }
   double scale = 0;
   for (const Vec3& v : f) scale = std::max(scale, norm(v));
   for (std::size_t p = 0; p < s.pd.size(); ++p) {
     EXPECT_LT(norm(out.particle_force[p] - f[p]), 1e-12 * scale) << "particle " << p;
-    EXPECT_LT(norm(out.particle_n_cross_ft[p] - t[p]), 1e-12 * scale) << "particle " << p;
+    EXPECT_LT(norm(out.particle_torque[p] - t[p]), 1e-12 * scale * in.radius) << "particle " << p;
   }
 
   // Two and three threads, with uneven ranges: the same sums to the bit.
@@ -203,7 +203,7 @@ TEST(PairLoops, ChunksAddEveryPairForceToBothMembers) {
       return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
     };
     EXPECT_TRUE(same(o.particle_force, out.particle_force)) << threads << " threads";
-    EXPECT_TRUE(same(o.particle_n_cross_ft, out.particle_n_cross_ft)) << threads << " threads";
+    EXPECT_TRUE(same(o.particle_torque, out.particle_torque)) << threads << " threads";
   }
 }
 
