@@ -226,15 +226,23 @@ TEST(Homogeniser, StaticPileIsHydrostatic) {
     EXPECT_LT(kc, 1e-3);
     rows.push_back({p_row / n, load_row / n, syy / n});
   }
-  // Away from the surface (three rows, 7.5 d) and from the curved bottom (two rows).
+  // Away from the surface (three rows, 7.5 d) and from the curved bottom (two rows). A static
+  // pile is one random packing: over three fills and two engines the rows' -sigma_yy / weight
+  // ranged over 0.946 .. 1.041 and their mean over 0.971 .. 1.015; each row is held to 7 % and
+  // the mean to 4 %.
   ASSERT_GE(rows.size(), 7u);
+  double ratio_sum = 0;
+  int interior = 0;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     std::printf("row %zu from the surface: p %.1f Pa, weight above %.1f Pa (ratio %.3f), -sigma_yy ratio %.3f\n", k, rows[k].p,
                 rows[k].load, rows[k].p / rows[k].load, rows[k].syy / rows[k].load);
     if (k >= 3 && k + 2 < rows.size()) {
-      EXPECT_NEAR(rows[k].syy, rows[k].load, 0.04 * rows[k].load) << k;
+      EXPECT_NEAR(rows[k].syy, rows[k].load, 0.07 * rows[k].load) << k;
+      ratio_sum += rows[k].syy / rows[k].load;
+      ++interior;
     }
   }
+  EXPECT_NEAR(ratio_sum / interior, 1.0, 0.04);
 }
 
 // Stream pools all snapshots; groups of 10 from 10 snapshots is one group: the same numbers.
