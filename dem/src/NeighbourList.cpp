@@ -114,7 +114,10 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
   // independent of the thread count.
   constexpr std::uint32_t slots = 24;  // and one more, written by candidates once the slots are full
   candidates_.resize(n * (slots + 1));
-  std::vector<std::uint32_t> start(n + 1, 0);
+  // The new list is made in the spare arrays (the old one is read for the springs), then the
+  // two are swapped: no allocation per build.
+  auto& start = spare_start_;
+  start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
@@ -126,8 +129,12 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
     start[i + 1] = count;
   }
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<std::uint32_t> partner(start[n]);
-  std::vector<Vec3> springs(start[n]);
+  auto& partner = spare_j_;
+  auto& first = spare_i_;
+  auto& springs = spare_springs_;
+  partner.resize(start[n]);
+  first.resize(start[n]);
+  springs.resize(start[n]);
   // New particle i was particle old_of(i) of the previous list (when there was one).
   const bool carry = start_.size() == n + 1;
   const auto old_of = [order](std::uint32_t i) { return order ? (*order)[i] : i; };
@@ -143,6 +150,8 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
       });
     }
     std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
+    std::fill(first.begin() + start[i], first.begin() + start[i + 1], static_cast<std::uint32_t>(i));
+    std::fill(springs.begin() + start[i], springs.begin() + start[i + 1], Vec3{});
     // Carry the contact history over from the previous list: a pair's spring is its first
     // member's view, so it turns round where renumbering made the members change places.
     if (carry)
@@ -157,12 +166,14 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
         }
       }
   }
-  start_ = std::move(start);
-  pair_j_ = std::move(partner);
-  springs_ = std::move(springs);
+  start_.swap(start);
+  pair_j_.swap(partner);
+  pair_i_.swap(first);
+  springs_.swap(springs);
   ref_ = p;
   ++rebuilds_;
-  build_member_lists();
+  ++generation_;
+  build_chunks();
 }
 
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,
@@ -174,15 +185,10 @@ void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start
   start_ = std::move(start);
   pair_j_ = std::move(partner);
   springs_ = std::move(springs);
-  build_member_lists();
-}
-
-void NeighbourList::build_member_lists() {
-  ++generation_;
-  const std::size_t n = start_.size() - 1;
   pair_i_.resize(pair_j_.size());
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i + 1 < start_.size(); ++i)
     std::fill(pair_i_.begin() + start_[i], pair_i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
+  ++generation_;
   build_chunks();
 }
 

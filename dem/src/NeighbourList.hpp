@@ -67,7 +67,6 @@ class NeighbourList {
   }
 
  private:
-  void build_member_lists();
   void build_chunks();
   // order: null, or the renumbering (new particle k is old particle (*order)[k]).
   void build_pairs(const VecArray& position, const std::vector<std::uint32_t>* order);
@@ -82,6 +81,8 @@ class NeighbourList {
   // Scratch, kept to avoid allocation on each rebuild.
   std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;  // cells
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
+  std::vector<std::uint32_t> spare_start_, spare_j_, spare_i_;  // the list before last, reused
+  std::vector<Vec3> spare_springs_;
 };
 
 }  // namespace rheodrum
