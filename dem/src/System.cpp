@@ -51,13 +51,9 @@ void System::build_list() {
   nl_.build(pd_.position, order_);
 }
 
-void System::compute_forces(bool kick) {
-  // One parallel region: the pair loop (with the wall loop on the same ranges, so that the two
-  // are balanced together), then, once every pair force is summed, the gather.
-  const double a = p_.bead_radius();
-  const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
+void System::prepare_forces() {
   if (p_.wall && near_wall_generation_ != nl_.generation()) {
-    find_beads_near_wall(nl_.reference_positions(), wall_, a, nl_.skin(), near_wall_, wall_buf_);
+    find_beads_near_wall(nl_.reference_positions(), wall_, p_.bead_radius(), nl_.skin(), near_wall_, wall_buf_);
     near_wall_generation_ = nl_.generation();
   }
   if (!p_.wall) {
@@ -65,22 +61,36 @@ void System::compute_forces(bool kick) {
     wall_buf_.touching.assign(pd_.size(), 0);
   }
   pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size());
+}
+
+void System::forces_in_team(bool kick, Offence& worst) {
+  // The pair loop (with the wall loop on the same ranges, so that the two are balanced
+  // together), then, once every pair force is summed, the gather.
+  const double a = p_.bead_radius();
+  const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
   const auto wall_forces = [&](std::size_t begin, std::size_t end) {  // the first terms of the sums
     return p_.wall ? wall_forces_between(pd_, wall_, bw_, a, limit, wall_springs_, wall_buf_, near_wall_, begin, end,
                                          pair_buf_.particle_force.data(), pair_buf_.particle_torque.data())
                    : Offence{};
   };
-  Offence worst;
-#pragma omp parallel
-  {
-    pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, worst, wall_forces);
+  pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, worst, wall_forces);
 #pragma omp barrier
-    if (!worst.any()) gather(kick);
-  }
+  if (!worst.any()) gather(kick);
+}
+
+void System::finish_forces(const Offence& worst) {
   if (worst.any()) report_blow_up(worst, "overlap");
   // Each set of ranges on the times of the loops that used it (pairs and wall; drift, gather).
   pair_ranges_.rebalance();
   particle_ranges_.rebalance();
+}
+
+void System::compute_forces(bool kick) {
+  prepare_forces();
+  Offence worst;
+#pragma omp parallel
+  forces_in_team(kick, worst);
+  finish_forces(worst);
 }
 
 void System::gather(bool kick) {
@@ -119,18 +129,25 @@ void System::step() {
 
   // First half kick and drift; on the way, whether a particle moved beyond half the skin since
   // the list was built and whether anything became non-finite (caught before it reaches the
-  // neighbour list).
+  // neighbour list). Most steps keep the list: their forces follow in the same parallel region
+  // (a region costs the threads of this machine a few microseconds to start).
   const DriftInput in{dt, half_dt_m, half_dt_I, lz, 0.25 * nl_.skin() * nl_.skin()};
   std::int64_t beyond = 0, non_finite = 0;
   prepare_ranges();
-#pragma omp parallel reduction(+ : beyond, non_finite)
+  prepare_forces();
+  Offence worst;
+#pragma omp parallel
   {
     const double started = omp_get_wtime();
     const auto [begin, end] = particle_ranges_.range();
     const DriftCounts c = kick_and_drift(pd_, ref, in, begin, end);
-    beyond += c.beyond_half_skin;
-    non_finite += c.non_finite;
     particle_ranges_.record(omp_get_wtime() - started);
+#pragma omp atomic
+    beyond += c.beyond_half_skin;
+#pragma omp atomic
+    non_finite += c.non_finite;
+#pragma omp barrier
+    if (beyond == 0 && non_finite == 0) forces_in_team(true, worst);
   }
   if (non_finite > 0) {
     Offence bad;
@@ -139,10 +156,10 @@ void System::step() {
         bad.consider(std::numeric_limits<double>::infinity(), static_cast<std::int64_t>(i), -2);
     report_blow_up(bad, "non-finite");
   }
-
-  if (beyond > 0) build_list();
-  wall_angle_ += wall_.omega() * dt;
+  wall_angle_ += wall_.omega() * dt;  // (the forces do not depend on the clock)
   ++step_;
+  if (beyond == 0) return finish_forces(worst);
+  build_list();
   compute_forces(true);
 }
 

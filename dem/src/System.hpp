@@ -79,6 +79,10 @@ class System {
  private:
   // Forces and torques of the current state; with kick, also the second half kick.
   void compute_forces(bool kick);
+  // Its parts: before a parallel region; by each thread of the team; after it.
+  void prepare_forces();
+  void forces_in_team(bool kick, Offence& worst);
+  void finish_forces(const Offence& worst);
   void gather(bool kick);  // by each thread of a team
   void build_list();  // with the beads renumbered first, when sorting
   void prepare_ranges();
