@@ -16,28 +16,48 @@
 
 namespace rheodrum {
 
-// The loops' results. The contacts (touching pairs) of the chunks of one thread's range are
-// packed into the slots from the range's first pair on, in pair order; chunk c's are the slots
-// contact_begin[c] .. contact_end[c]. The sums per particle come after.
+// The loops' results. The contacts (touching pairs) of one thread's range of particles are
+// packed into the slots from the range's first pair on, in pair order. A chunk's contacts are
+// pieces, one per thread range that holds some of its particles (a range need not end where a
+// chunk does): piece t of chunk c is the slots contact_begin[c * pieces + t] .. contact_end[..].
+// The sums per particle come after.
 struct PairForceBuffers {
   std::vector<std::uint32_t> pair;  // per slot: the contact's pair
   std::vector<Vec3> force;          // per slot: on the first member
   std::vector<Vec3> torque;         // per slot: on either member, -radius n × f_t
   std::vector<Vec3> spring;         // per slot: the SIMD loop's scratch
-  std::vector<std::uint32_t> contact_begin, contact_end;  // per chunk
+  std::size_t pieces = 1;           // per chunk: the most threads
+  std::vector<std::uint32_t> contact_begin, contact_end;  // per chunk and piece, all empty until a loop writes them
   std::vector<Vec3> particle_force, particle_torque;  // per particle: the sums over its contacts
 
-  void resize(std::size_t pairs, std::size_t chunks, std::size_t particles) {
+  void resize(std::size_t pairs, std::size_t chunks, std::size_t particles, std::size_t threads) {
     pair.resize(pairs);
     force.resize(pairs);
     torque.resize(pairs);
     spring.resize(pairs);
-    contact_begin.resize(chunks);
-    contact_end.resize(chunks);
+    pieces = threads;
+    contact_begin.assign(chunks * pieces, 0);
+    contact_end.assign(chunks * pieces, 0);
     particle_force.resize(particles);
     particle_torque.resize(particles);
   }
+  // f(m) for each contact m of chunk c, in pair order.
+  template <class F>
+  void for_contacts_of(std::size_t c, F&& f) const {
+    for (std::size_t t = c * pieces; t < (c + 1) * pieces; ++t)
+      for (std::uint32_t m = contact_begin[t]; m < contact_end[t]; ++m) f(m);
+  }
 };
+
+// f(c, from, to) for each chunk c that holds particles of i0 .. i1, with its part from .. to.
+template <class F>
+void for_chunk_parts(const NeighbourList& nl, std::size_t i0, std::size_t i1, F&& f) {
+  if (i0 >= i1) return;
+  const auto& chunk = nl.chunk_start();
+  auto c = static_cast<std::size_t>(std::upper_bound(chunk.begin(), chunk.end(), i0) - chunk.begin()) - 1;
+  for (; c < nl.chunk_count() && chunk[c] < i1; ++c)
+    f(c, std::max<std::size_t>(chunk[c], i0), std::min<std::size_t>(chunk[c + 1], i1));
+}
 
 // What a pair loop needs besides the particles and the list.
 struct PairLoopInput {
@@ -72,24 +92,24 @@ inline ContactKinematics pair_kinematics(const ParticleArrays& p, std::size_t i,
   return c;
 }
 
-// Pairs k0 .. k1 (those of the chunks of one thread's range), skipping the pairs that do not
-// touch. Returns how many overlap beyond the limit.
+// The pairs of particles i0 .. i1 (one thread's range; its contacts are piece `piece` of their
+// chunks), skipping the pairs that do not touch. Returns how many overlap beyond the limit.
 template <class Evaluator>
 std::int64_t pair_forces_skipping(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
-                                  const PairLoopInput& in, std::size_t c0, std::size_t c1, PairForceBuffers& out) {
+                                  const PairLoopInput& in, std::size_t i0, std::size_t i1, std::size_t piece,
+                                  PairForceBuffers& out) {
   const ParticleArrays p(pd);
   const double lz = nl.length_z();
   const auto& first = nl.first();
   const auto& partner = nl.partner();
   const auto& start = nl.start();
-  const auto& chunk = nl.chunk_start();
   auto& springs = nl.springs();
   const double contact2 = 4.0 * in.radius * in.radius;
   std::int64_t beyond = 0;
-  std::uint32_t n = start[chunk[c0]];  // the next slot
-  for (std::size_t c = c0; c < c1; ++c) {
-    out.contact_begin[c] = n;
-    for (std::uint32_t k = start[chunk[c]]; k < start[chunk[c + 1]]; ++k) {
+  std::uint32_t n = start[i0];  // the next slot
+  for_chunk_parts(nl, i0, i1, [&](std::size_t c, std::size_t from, std::size_t to) {
+    out.contact_begin[c * out.pieces + piece] = n;
+    for (std::uint32_t k = start[from]; k < start[to]; ++k) {
       const std::size_t i = first[k], j = partner[k];
       const Vec3 d = pair_separation(p, lz, i, j);
       const double r2 = dot(d, d);
@@ -105,8 +125,8 @@ std::int64_t pair_forces_skipping(const ParticleData& pd, NeighbourList& nl, con
       out.torque[n] = cross(-in.radius * ck.n, f.tangential);
       ++n;
     }
-    out.contact_end[c] = n;
-  }
+    out.contact_end[c * out.pieces + piece] = n;
+  });
   return beyond;
 }
 
@@ -192,16 +212,17 @@ RHEODRUM_SIMD __attribute__((noinline)) std::int64_t contacts_in_block(
   return beyond;
 }
 
-// The pairs of chunks c0 .. c1: first which touch (about a third), packed in pair order into
-// the slots from the first pair on; then the law over those alone, in blocks. (Evaluating every
+// The pairs of particles i0 .. i1 (as the skipping loop's): first which touch (about a third),
+// packed in pair order into the slots from the first pair on; then the law over those alone,
+// in blocks. (Evaluating every
 // listed pair with selects spent two thirds of the law's time on pairs that do not touch.)
 // The springs go back to their pairs at the end. Its results differ from the skipping loop's
 // in the last bits (fused multiply-adds); on one machine every run, at any thread count,
 // takes the same loop.
 template <class Evaluator>
 RHEODRUM_SIMD std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
-                                            const PairLoopInput& in, std::size_t c0, std::size_t c1,
-                                            PairForceBuffers& out) {
+                                            const PairLoopInput& in, std::size_t i0, std::size_t i1,
+                                            std::size_t piece, PairForceBuffers& out) {
   const ParticleArrays p(pd);
   const Evaluator local_law = law;  // a copy that no store in the loops can alias
   const double lz = nl.length_z();
@@ -209,17 +230,16 @@ RHEODRUM_SIMD std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourLis
   const std::uint32_t* first = nl.first().data();
   const std::uint32_t* partner = nl.partner().data();
   const std::uint32_t* start = nl.start().data();
-  const std::uint32_t* chunk = nl.chunk_start().data();
   Vec3* springs = nl.springs().data();
-  const std::int64_t base = start[chunk[c0]];
+  const std::int64_t base = start[i0];
   std::uint32_t* pair = out.pair.data() + base;
 
   std::int64_t n = 0;  // contacts so far
-  for (std::size_t c = c0; c < c1; ++c) {
-    out.contact_begin[c] = static_cast<std::uint32_t>(base + n);
-    pack_touching(p, lz, contact2, first, partner, springs, start[chunk[c]], start[chunk[c + 1]], pair, n);
-    out.contact_end[c] = static_cast<std::uint32_t>(base + n);
-  }
+  for_chunk_parts(nl, i0, i1, [&](std::size_t c, std::size_t from, std::size_t to) {
+    out.contact_begin[c * out.pieces + piece] = static_cast<std::uint32_t>(base + n);
+    pack_touching(p, lz, contact2, first, partner, springs, start[from], start[to], pair, n);
+    out.contact_end[c * out.pieces + piece] = static_cast<std::uint32_t>(base + n);
+  });
 
   Vec3* spring = out.spring.data() + base;
   Vec3* force = out.force.data() + base;
@@ -249,8 +269,9 @@ inline bool cpu_has_simd_pair_loop() {
 #else
 template <class Evaluator>
 std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
-                              const PairLoopInput& in, std::size_t c0, std::size_t c1, PairForceBuffers& out) {
-  return pair_forces_skipping(pd, nl, law, in, c0, c1, out);
+                              const PairLoopInput& in, std::size_t i0, std::size_t i1, std::size_t piece,
+                              PairForceBuffers& out) {
+  return pair_forces_skipping(pd, nl, law, in, i0, i1, piece, out);
 }
 inline bool cpu_has_simd_pair_loop() { return false; }
 #endif
@@ -262,13 +283,13 @@ inline void add_chunk_forces(const NeighbourList& nl, std::size_t c, PairForceBu
   const std::uint32_t* partner = nl.partner().data();
   Vec3* f = out.particle_force.data();
   Vec3* t = out.particle_torque.data();
-  for (std::uint32_t m = out.contact_begin[c]; m < out.contact_end[c]; ++m) {
+  out.for_contacts_of(c, [&](std::uint32_t m) {
     const std::uint32_t k = out.pair[m], i = first[k], j = partner[k];
     f[i] += out.force[m];
     f[j] -= out.force[m];
     t[i] += out.torque[m];
     t[j] += out.torque[m];
-  }
+  });
 }
 
 // The worst overlap among pairs k0 .. k1, looked for only once a loop has counted one.
@@ -284,10 +305,11 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
 }
 
 // The pair forces summed per particle into out.particle_force and out.particle_torque, run by
-// every thread of a team (after out.resize for the list): each thread takes the chunks that
-// start in its range of particles, zeroes their particles' sums, computes their contacts,
-// runs also(begin, end) on those particles (other per-particle work whose cost the same ranges
-// should balance; it may add to their sums first), then adds the pair forces colour by colour.
+// every thread of a team (after out.resize for the list): each thread computes the contacts of
+// its range of particles, takes the chunks that start in its range, zeroes their particles'
+// sums, runs also(begin, end) on those particles (other per-particle work whose cost the same
+// ranges should balance; it may add to their sums first), then adds the pair forces of its
+// chunks colour by colour.
 // The sums are complete once the team has passed a barrier after this; worst collects the
 // overlaps beyond the limit. ranges: the caller rebalances them.
 template <class Evaluator, class Also>
@@ -303,8 +325,9 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
   const std::size_t c0 = first_chunk_from(begin), c1 = first_chunk_from(end);
   std::fill(out.particle_force.begin() + chunk[c0], out.particle_force.begin() + chunk[c1], Vec3{});
   std::fill(out.particle_torque.begin() + chunk[c0], out.particle_torque.begin() + chunk[c1], Vec3{});
-  const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, c0, c1, out)
-                                   : pair_forces_skipping(pd, nl, law, in, c0, c1, out);
+  const auto piece = static_cast<std::size_t>(omp_get_thread_num());  // threads beyond the ranges' team have none
+  const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, begin, end, piece, out)
+                                   : pair_forces_skipping(pd, nl, law, in, begin, end, piece, out);
   Offence local = also(std::size_t{chunk[c0]}, std::size_t{chunk[c1]});
   double busy = omp_get_wtime() - started;
   for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour) {
@@ -315,8 +338,8 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
     busy += omp_get_wtime() - started;
   }
   ranges.record(busy);
-  if (beyond > 0) local.merge(worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, nl.start()[chunk[c0]],
-                                                 nl.start()[chunk[c1]]));
+  if (beyond > 0) local.merge(worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, nl.start()[begin],
+                                                 nl.start()[end]));
   if (local.any()) {
 #pragma omp critical(rheodrum_offence)
     worst.merge(local);
@@ -327,7 +350,7 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
 template <class Evaluator>
 Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
                             PairForceBuffers& out, ThreadRanges& ranges) {
-  out.resize(nl.pair_count(), nl.chunk_count(), pd.size());
+  out.resize(nl.pair_count(), nl.chunk_count(), pd.size(), static_cast<std::size_t>(omp_get_max_threads()));
   Offence worst;
 #pragma omp parallel
   pair_forces_in_team(pd, nl, law, in, out, ranges, worst, [](std::size_t, std::size_t) { return Offence{}; });

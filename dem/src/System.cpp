@@ -60,7 +60,7 @@ void System::prepare_forces() {
     wall_buf_.force.assign(pd_.size(), Vec3{});
     wall_buf_.touching.assign(pd_.size(), 0);
   }
-  pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size());
+  pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size(), static_cast<std::size_t>(omp_get_max_threads()));
 }
 
 void System::forces_in_team(bool kick, Offence& worst) {
@@ -186,10 +186,10 @@ std::vector<ContactRecord> System::contacts() const {
   std::vector<ContactRecord> out;
   const ParticleArrays p(pd_);
   for (std::size_t c = 0; c < nl_.chunk_count(); ++c)
-    for (std::uint32_t m = pair_buf_.contact_begin[c]; m < pair_buf_.contact_end[c]; ++m) {
+    pair_buf_.for_contacts_of(c, [&](std::uint32_t m) {
       const std::uint32_t k = pair_buf_.pair[m], i = nl_.first()[k], j = nl_.partner()[k];
       out.push_back({pd_.id[i], pd_.id[j], pair_buf_.force[m], pair_separation(p, nl_.length_z(), i, j)});
-    }
+    });
   for (std::size_t i = 0; i < pd_.size(); ++i)
     if (wall_buf_.touching[i]) out.push_back({pd_.id[i], -1, wall_buf_.force[i], pd_.position.get(i) - wall_buf_.contact_point[i]});
   return out;

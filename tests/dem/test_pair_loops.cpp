@@ -56,23 +56,30 @@ ContactLaw glass_law() {
 // Each listed pair's force and torque (zeros where it does not touch), and the springs after.
 struct PairResult {
   std::vector<Vec3> force, torque, springs;
+  std::uint32_t pair_before = 0;
 };
 
-// Runs loop over chunk ranges bounds[t] .. bounds[t+1], as threads would.
+// Runs loop over particle ranges bounds[t] .. bounds[t+1], as threads would.
 template <class Loop>
 PairResult run(const Loop& loop, const std::vector<std::size_t>& bounds) {
   PairState s;
   PairForceBuffers out;
-  out.resize(s.nl.pair_count(), s.nl.chunk_count(), s.pd.size());
-  for (std::size_t t = 0; t + 1 < bounds.size(); ++t) loop(s, out, bounds[t], bounds[t + 1]);
+  out.resize(s.nl.pair_count(), s.nl.chunk_count(), s.pd.size(), bounds.size() - 1);
+  for (std::size_t t = 0; t + 1 < bounds.size(); ++t) loop(s, out, bounds[t], bounds[t + 1], t);
   PairResult r;
   r.force.assign(s.nl.pair_count(), Vec3{});
   r.torque.assign(s.nl.pair_count(), Vec3{});
+  std::size_t contacts = 0;
   for (std::size_t c = 0; c < s.nl.chunk_count(); ++c)
-    for (std::uint32_t m = out.contact_begin[c]; m < out.contact_end[c]; ++m) {
+    out.for_contacts_of(c, [&](std::uint32_t m) {
+      if (contacts > 0) {
+        EXPECT_LT(r.pair_before, out.pair[m]) << "contacts in pair order";
+      }
+      r.pair_before = out.pair[m];
+      ++contacts;
       r.force[out.pair[m]] = out.force[m];
       r.torque[out.pair[m]] = out.torque[m];
-    }
+    });
   r.springs = s.nl.springs();
   return r;
 }
@@ -82,17 +89,17 @@ TEST(PairLoops, SimdAndSkippingLoopsAgree) {
   const ContactLaw law = glass_law();
   const PairLoopInput in{0.5 * d, 0.05 * d};
   const auto n = static_cast<std::int64_t>(PairState().nl.pair_count());
-  const std::size_t chunks = PairState().nl.chunk_count();
+  const std::size_t particles = PairState().pd.size();
   const PairResult skip = run(
-      [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b) {
-        pair_forces_skipping(s.pd, s.nl, law, in, a, b, out);
+      [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b, std::size_t t) {
+        pair_forces_skipping(s.pd, s.nl, law, in, a, b, t, out);
       },
-      {0, chunks});
+      {0, particles});
   const PairResult simd = run(
-      [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b) {
-        pair_forces_simd(s.pd, s.nl, law, in, a, b, out);
+      [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b, std::size_t t) {
+        pair_forces_simd(s.pd, s.nl, law, in, a, b, t, out);
       },
-      {0, chunks});
+      {0, particles});
 
   const PairState s;
   int touching = 0, sliding = 0, sticking = 0;
@@ -125,20 +132,20 @@ TEST(PairLoops, SimdLoopGivesTheSameBitsForAnySplitBetweenThreads) {
   if (!cpu_has_simd_pair_loop()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
   const ContactLaw law = glass_law();
   const PairLoopInput in{0.5 * d, 0.05 * d};
-  const std::size_t chunks = PairState().nl.chunk_count();
-  ASSERT_GE(chunks, 6u) << "the state should have several chunks to split";
-  const auto loop = [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b) {
-    pair_forces_simd(s.pd, s.nl, law, in, a, b, out);
+  const std::size_t particles = PairState().pd.size();
+  ASSERT_GE(PairState().nl.chunk_count(), 3u) << "the state should have several chunks";
+  const auto loop = [&](PairState& s, PairForceBuffers& out, std::size_t a, std::size_t b, std::size_t t) {
+    pair_forces_simd(s.pd, s.nl, law, in, a, b, t, out);
   };
-  const PairResult whole = run(loop, {0, chunks});
+  const PairResult whole = run(loop, {0, particles});
   const auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     return std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
   };
-  for (std::size_t cut = 1; cut < chunks; ++cut) {
-    const PairResult split = run(loop, {0, cut, std::min(cut + 2, chunks), chunks});
-    ASSERT_TRUE(same(split.force, whole.force)) << "threads split at chunk " << cut;
-    ASSERT_TRUE(same(split.torque, whole.torque)) << "threads split at chunk " << cut;
-    ASSERT_TRUE(same(split.springs, whole.springs)) << "threads split at chunk " << cut;
+  for (std::size_t cut = 1; cut < particles; cut += 7) {  // through chunks and at their ends
+    const PairResult split = run(loop, {0, cut, std::min(cut + 40, particles), particles});
+    ASSERT_TRUE(same(split.force, whole.force)) << "threads split at particle " << cut;
+    ASSERT_TRUE(same(split.torque, whole.torque)) << "threads split at particle " << cut;
+    ASSERT_TRUE(same(split.springs, whole.springs)) << "threads split at particle " << cut;
   }
 }
 
