@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace rheodrum {
@@ -20,16 +21,19 @@ bool NeighbourList::needs_rebuild(const VecArray& p) const {
   return moved;
 }
 
+std::array<double, 4> NeighbourList::bounding_box(const VecArray& p) {
+  if (p.size() == 0) return {0, 0, 0, 0};
+  const auto [x0, x1] = std::minmax_element(p.x.begin(), p.x.end());
+  const auto [y0, y1] = std::minmax_element(p.y.begin(), p.y.end());
+  return {*x0, *x1, *y0, *y1};
+}
+
 void NeighbourList::bin(const VecArray& p) {
   const std::size_t n = p.size();
   const double rc = cutoff_ + skin_;
   // The particles' bounding box in x, y; the periodic length in z.
-  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
-  if (n > 0) {
-    const auto [x0, x1] = std::minmax_element(p.x.begin(), p.x.end());
-    const auto [y0, y1] = std::minmax_element(p.y.begin(), p.y.end());
-    xmin = *x0, xmax = *x1, ymin = *y0, ymax = *y1;
-  }
+  box_ = bounding_box(p);
+  const auto [xmin, xmax, ymin, ymax] = box_;
   const auto cells_along = [rc](double extent) {
     return std::max<std::int64_t>(1, static_cast<std::int64_t>(extent / rc) + 1);
   };
@@ -60,6 +64,21 @@ void NeighbourList::bin(const VecArray& p) {
 void NeighbourList::order_by_cells(const VecArray& p, std::vector<std::uint32_t>& order) {
   bin(p);
   order = cell_members_;
+  binned_for_order_ = true;
+}
+
+void NeighbourList::bin_renumbered(const VecArray& p, const std::vector<std::uint32_t>* order) {
+  // Renumbered as order_by_cells said, the same positions fill the same cells, now in order:
+  // the cells follow the beads, and the binning need not be done again (it is serial). The
+  // same bounding box, to the bit, tells the positions are those binned.
+  const bool renumbered = binned_for_order_ && order && *order == cell_members_ && bounding_box(p) == box_;
+  binned_for_order_ = false;
+  if (!renumbered) return bin(p);
+  const std::size_t n = p.size();
+  fill_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) fill_[k] = cell_of_[(*order)[k]];
+  cell_of_.swap(fill_);
+  std::iota(cell_members_.begin(), cell_members_.end(), 0u);
 }
 
 void NeighbourList::build(const VecArray& p) { build_pairs(p, nullptr); }
@@ -70,7 +89,7 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
   const std::size_t n = p.size();
   const double rc = cutoff_ + skin_;
   const double rc2 = rc * rc;
-  bin(p);
+  bin_renumbered(p, order);
   const std::int64_t nx = nx_, ny = ny_, nz = nz_;
   // Stored in cell order (order_by_cells), a particle's partners of higher index lie in its own
   // row of cells along z or in the rows after it: half of the 9 rows are searched.

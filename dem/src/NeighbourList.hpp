@@ -2,6 +2,7 @@
 // Verlet list built from a cell list, periodic along z, as a half list (i < j) in CSR form.
 // It also owns the per-pair contact history (the tangential springs), which survives rebuilds,
 // and the chunks that let forces be added to both members of each pair without atomics.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -71,6 +72,8 @@ class NeighbourList {
   // order: null, or the renumbering (new particle k is old particle (*order)[k]).
   void build_pairs(const VecArray& position, const std::vector<std::uint32_t>* order);
   void bin(const VecArray& position);  // the cells of the search
+  void bin_renumbered(const VecArray& position, const std::vector<std::uint32_t>* order);
+  static std::array<double, 4> bounding_box(const VecArray& position);  // x and y: min, max
 
   double cutoff_, skin_, lz_;
   std::size_t rebuilds_ = 0, generation_ = 0;
@@ -80,6 +83,8 @@ class NeighbourList {
   std::vector<std::uint32_t> chunk_start_{0};
   // Scratch, kept to avoid allocation on each rebuild.
   std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;  // cells
+  std::array<double, 4> box_{};             // of the last binning
+  bool binned_for_order_ = false;           // order_by_cells binned, no build since
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
   std::vector<std::uint32_t> spare_start_, spare_j_, spare_i_;  // the list before last, reused
   std::vector<Vec3> spare_springs_;

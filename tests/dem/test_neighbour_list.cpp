@@ -82,6 +82,26 @@ TEST(NeighbourList, ListsEveryPairWithinReachOnce) {
   }
 }
 
+// Renumbered as order_by_cells says, the list reuses that binning; given other positions with
+// that order, it bins them afresh. Either way the pairs are all there.
+TEST(NeighbourList, BuildAfterOrderingByCellsListsEveryPair) {
+  const double skin = 0.2 * d;
+  const VecArray p = cloud(900, 11);
+  NeighbourList nl(d, skin, lz);
+  std::vector<std::uint32_t> order;
+  nl.order_by_cells(p, order);
+  VecArray q;
+  q.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) q.set(k, p.get(order[k]));
+  nl.build(q, order);
+  EXPECT_EQ(listed_pairs(nl), brute_force_pairs(q, d + skin));
+
+  const VecArray other = cloud(900, 12);  // not the positions ordered
+  nl.order_by_cells(q, order);
+  nl.build(other, order);
+  EXPECT_EQ(listed_pairs(nl), brute_force_pairs(other, d + skin));
+}
+
 // A spring that names its pair: the first member's id, the second's, and a sign that turns
 // with the pair.
 Vec3 spring_of(std::int64_t a, std::int64_t b) {
