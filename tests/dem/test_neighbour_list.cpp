@@ -51,15 +51,20 @@ std::map<std::pair<std::uint32_t, std::uint32_t>, int> listed_pairs(const Neighb
   return pairs;
 }
 
+// New particle k is old particle order[k].
+VecArray renumbered(const VecArray& p, const std::vector<std::uint32_t>& order) {
+  VecArray q;
+  q.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) q.set(k, p.get(order[k]));
+  return q;
+}
+
 // Stored in any order (all 9 rows of cells searched) and in the list's cell order (5 rows).
 VecArray in_cell_order(const VecArray& p, double skin) {
   NeighbourList nl(d, skin, lz);
   std::vector<std::uint32_t> order;
   nl.order_by_cells(p, order);
-  VecArray q;
-  q.resize(p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) q.set(k, p.get(order[k]));
-  return q;
+  return renumbered(p, order);
 }
 
 TEST(NeighbourList, ListsEveryPairWithinReachOnce) {
@@ -90,9 +95,7 @@ TEST(NeighbourList, BuildAfterOrderingByCellsListsEveryPair) {
   NeighbourList nl(d, skin, lz);
   std::vector<std::uint32_t> order;
   nl.order_by_cells(p, order);
-  VecArray q;
-  q.resize(p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) q.set(k, p.get(order[k]));
+  const VecArray q = renumbered(p, order);
   nl.build(q, order);
   EXPECT_EQ(listed_pairs(nl), brute_force_pairs(q, d + skin));
 
@@ -146,13 +149,9 @@ TEST(NeighbourList, SpringsFollowTheirPairsAcrossRebuildsAndRenumbering) {
   std::vector<std::uint32_t> order(p.size());
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), rng);
-  VecArray q;
-  q.resize(p.size());
+  const VecArray q = renumbered(p, order);
   std::vector<std::int64_t> new_id(p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    q.set(k, p.get(order[k]));
-    new_id[k] = id[order[k]];
-  }
+  for (std::size_t k = 0; k < p.size(); ++k) new_id[k] = id[order[k]];
   id = new_id;
   nl.build(q, order);
   check("renumbered");
