@@ -1,6 +1,7 @@
 #include "Drift.hpp"
 
 #include "NeighbourList.hpp"
+#include "Simd.hpp"
 
 namespace rheodrum {
 
@@ -44,20 +45,10 @@ __attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, c
   return {beyond, bad};
 }
 
-#if defined(__x86_64__)
-__attribute__((target("arch=x86-64-v3"))) DriftCounts drift_simd(ParticleData& pd, const VecArray& ref,
-                                                                 const DriftInput& in, std::size_t begin,
-                                                                 std::size_t end) {
+RHEODRUM_SIMD DriftCounts drift_simd(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
+                                     std::size_t end) {
   return drift_loop(pd, ref, in, begin, end);
 }
-bool cpu_has_simd_drift() { return __builtin_cpu_supports("avx2"); }
-#else
-DriftCounts drift_simd(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
-                       std::size_t end) {
-  return drift_loop(pd, ref, in, begin, end);
-}
-bool cpu_has_simd_drift() { return false; }
-#endif
 
 DriftCounts drift_portable(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
                            std::size_t end) {
@@ -68,8 +59,7 @@ DriftCounts drift_portable(ParticleData& pd, const VecArray& ref, const DriftInp
 
 DriftCounts kick_and_drift(ParticleData& pd, const VecArray& reference, const DriftInput& in, std::size_t begin,
                            std::size_t end) {
-  static const bool simd = cpu_has_simd_drift();
-  return simd ? drift_simd(pd, reference, in, begin, end) : drift_portable(pd, reference, in, begin, end);
+  return cpu_has_simd() ? drift_simd(pd, reference, in, begin, end) : drift_portable(pd, reference, in, begin, end);
 }
 
 }  // namespace rheodrum

@@ -1,7 +1,7 @@
 #pragma once
 // The first half kick and the drift of velocity Verlet, with the checks that follow a drift:
 // did a particle move more than half the skin since the list was built, and is everything
-// still finite. Vectorised where the CPU has AVX2 (chosen at run time), with the same bits
+// still finite. Vectorised for x86-64-v3 where the CPU has it (Simd.hpp), with the same bits
 // as the portable loop: Drift.cpp is compiled without contracted multiply-adds, so that a
 // vector lane and a scalar remainder round every operation alike.
 #include <cstddef>

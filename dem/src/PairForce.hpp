@@ -12,6 +12,7 @@
 #include "BlowUp.hpp"
 #include "NeighbourList.hpp"
 #include "ParticleData.hpp"
+#include "Simd.hpp"
 #include "ThreadRanges.hpp"
 
 namespace rheodrum {
@@ -131,14 +132,13 @@ std::int64_t pair_forces_skipping(const ParticleData& pd, NeighbourList& nl, con
 }
 
 #if defined(__x86_64__)
-// The SIMD loop, compiled for x86-64-v3 (AVX2, FMA) and chosen at run time where the CPU has
+// The SIMD loop, compiled for x86-64-v3 (Simd.hpp) and chosen at run time where the CPU has
 // it. It works in blocks of this many pairs (or contacts), a partial block through scratch
 // copies, and each block through one function that is never inlined: every pair is then
 // computed by the same instructions whatever the thread ranges (a compiler's scalar remainder
 // loop rounds differently from its vector body, and an inlined copy for scratch arrays may be
 // vectorised differently again).
 constexpr std::int64_t pair_block = 8;
-#define RHEODRUM_SIMD __attribute__((target("arch=x86-64-v3")))
 
 // Which pairs of one block touch (1) or not (0); the springs of those that do not are zeroed.
 // All lanes alike, so it vectorises.
@@ -214,9 +214,8 @@ RHEODRUM_SIMD __attribute__((noinline)) std::int64_t contacts_in_block(
 
 // The pairs of particles i0 .. i1 (as the skipping loop's): first which touch (about a third),
 // packed in pair order into the slots from the first pair on; then the law over those alone,
-// in blocks. (Evaluating every
-// listed pair with selects spent two thirds of the law's time on pairs that do not touch.)
-// The springs go back to their pairs at the end. Its results differ from the skipping loop's
+// in blocks. (Evaluating every listed pair with selects spent two thirds of the law's time on
+// pairs that do not touch.) The springs go back to their pairs at the end. Its results differ from the skipping loop's
 // in the last bits (fused multiply-adds); on one machine every run, at any thread count,
 // takes the same loop.
 template <class Evaluator>
@@ -263,9 +262,6 @@ RHEODRUM_SIMD std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourLis
   return beyond;
 }
 
-inline bool cpu_has_simd_pair_loop() {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
 #else
 template <class Evaluator>
 std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl, const Evaluator& law,
@@ -273,7 +269,6 @@ std::int64_t pair_forces_simd(const ParticleData& pd, NeighbourList& nl, const E
                               PairForceBuffers& out) {
   return pair_forces_skipping(pd, nl, law, in, i0, i1, piece, out);
 }
-inline bool cpu_has_simd_pair_loop() { return false; }
 #endif
 
 // Adds the forces of chunk c's contacts to both members: force on the first, its opposite on
@@ -316,7 +311,7 @@ template <class Evaluator, class Also>
 void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
                          PairForceBuffers& out, ThreadRanges& ranges, Offence& worst, const Also& also) {
   const auto& chunk = nl.chunk_start();
-  static const bool simd = cpu_has_simd_pair_loop();
+  const bool simd = cpu_has_simd();
   double started = omp_get_wtime();
   const auto [begin, end] = ranges.range();
   const auto first_chunk_from = [&](std::size_t particle) {  // chunk_count() if none starts there or later

@@ -85,7 +85,7 @@ PairResult run(const Loop& loop, const std::vector<std::size_t>& bounds) {
 }
 
 TEST(PairLoops, SimdAndSkippingLoopsAgree) {
-  if (!cpu_has_simd_pair_loop()) GTEST_SKIP() << "this CPU has no AVX2/FMA: only the skipping loop runs here";
+  if (!cpu_has_simd()) GTEST_SKIP() << "this CPU is not x86-64-v3: only the skipping loop runs here";
   const ContactLaw law = glass_law();
   const PairLoopInput in{0.5 * d, 0.05 * d};
   const auto n = static_cast<std::int64_t>(PairState().nl.pair_count());
@@ -129,7 +129,7 @@ TEST(PairLoops, SimdAndSkippingLoopsAgree) {
 }
 
 TEST(PairLoops, SimdLoopGivesTheSameBitsForAnySplitBetweenThreads) {
-  if (!cpu_has_simd_pair_loop()) GTEST_SKIP() << "this CPU has no AVX2/FMA";
+  if (!cpu_has_simd()) GTEST_SKIP() << "this CPU is not x86-64-v3";
   const ContactLaw law = glass_law();
   const PairLoopInput in{0.5 * d, 0.05 * d};
   const std::size_t particles = PairState().pd.size();
