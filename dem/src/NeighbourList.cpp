@@ -10,7 +10,7 @@ namespace rheodrum {
 bool NeighbourList::needs_rebuild(const VecArray& p) const {
   const std::size_t n = p.size();
   if (ref_.size() != n) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  const double limit2 = half_skin2();
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (std::size_t i = 0; i < n; ++i) {

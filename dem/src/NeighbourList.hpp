@@ -15,8 +15,9 @@ class NeighbourList {
   NeighbourList(double cutoff, double skin, double length_z)
       : cutoff_(cutoff), skin_(skin), lz_(length_z) {}
 
-  // True when some particle moved more than skin/2 since the last build.
+  // True when some particle moved more than skin/2 since the last build (squared: half_skin2).
   bool needs_rebuild(const VecArray& position) const;
+  double half_skin2() const { return 0.25 * skin_ * skin_; }
   // The order in which to store the particles for the next build (new particle k = old
   // order[k]): by the cells of its search, x slowest, then y, then z (periodic). Neighbours then
   // sit near each other in memory, the two threads' halves of the beads are the drum's left and

@@ -131,7 +131,7 @@ void System::step() {
   // the list was built and whether anything became non-finite (caught before it reaches the
   // neighbour list). Most steps keep the list: their forces follow in the same parallel region
   // (a region costs the threads of this machine a few microseconds to start).
-  const DriftInput in{dt, half_dt_m, half_dt_I, lz, 0.25 * nl_.skin() * nl_.skin()};
+  const DriftInput in{dt, half_dt_m, half_dt_I, lz, nl_.half_skin2()};
   std::int64_t beyond = 0, non_finite = 0;
   prepare_ranges();
   prepare_forces();

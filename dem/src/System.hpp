@@ -103,10 +103,11 @@ class System {
   std::vector<double> scratch_;
   std::vector<std::int64_t> id_scratch_;
   std::vector<Vec3> spring_scratch_;
-  // The particles of each thread: one set balanced on the pair loop's time, one on the time of
-  // the per-particle loops (drift, wall, gather). Balanced together, a split that evens out
-  // the pair loop left the other thread twice the gather (the beads it gets have fewer pairs
-  // as first member, so it gets more of them), and every loop waits at its own barrier.
+  // The particles of each thread: one set balanced on the time of the pair loop, the wall loop
+  // and the pushes of the chunks (their cost per bead follows its contacts: the flowing layer's
+  // cost more), one on the time of the drift and the gather (the same for every bead). Each
+  // loop waits at its own barrier, so one split balanced on all of them would leave each one
+  // out of balance.
   ThreadRanges pair_ranges_, particle_ranges_;
   std::int64_t step_ = 0;
   double wall_angle_ = 0;
