@@ -191,20 +191,20 @@ TEST(PairLoops, ChunksAddEveryPairForceToBothMembers) {
     EXPECT_LT(norm(out.particle_torque[p] - t[p]), 1e-12 * scale * in.radius) << "particle " << p;
   }
 
-  // Two and three threads, with uneven ranges: the same sums to the bit.
+  // Two and three threads: the same sums to the bit. Their equal splits cut through chunks, so
+  // chunks whose contacts two threads computed are added too.
   for (const int threads : {2, 3}) {
+    bool cuts_a_chunk = false;
+    for (int cut = 1; cut < threads; ++cut)
+      cuts_a_chunk |= !std::binary_search(chunk.begin(), chunk.end(), static_cast<std::uint32_t>(s.pd.size() * cut / threads));
+    ASSERT_TRUE(cuts_a_chunk) << threads << " threads split the particles only at chunk ends";
     const int was = omp_get_max_threads();
     omp_set_num_threads(threads);
     PairState again;
-    ThreadRanges uneven;
-    uneven.prepare(again.pd.size());
+    ThreadRanges split;
+    split.prepare(again.pd.size());
     PairForceBuffers o;
-    for (int step = 0; step < 3; ++step) {  // moves the bounds off the equal split
-      PairState fresh;
-      compute_pair_forces(fresh.pd, fresh.nl, law, in, o, uneven);
-      uneven.rebalance();
-    }
-    compute_pair_forces(again.pd, again.nl, law, in, o, uneven);
+    compute_pair_forces(again.pd, again.nl, law, in, o, split);
     omp_set_num_threads(was);
     const auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
       return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
