@@ -8,6 +8,9 @@ namespace rheodrum {
 namespace {
 
 // Counts, not a largest displacement or a flag: integer sums vectorise, a max of doubles does not.
+// With Pending, the previous step's second half kick first, from the forces as the gather would
+// have stored them (the same operations in the same order: the same bits as two passes).
+template <bool Pending>
 __attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, const VecArray& ref,
                                                              const DriftInput& in, std::size_t begin,
                                                              std::size_t end) {
@@ -16,13 +19,23 @@ __attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, c
   double *wx = pd.angular_velocity.x.data(), *wy = pd.angular_velocity.y.data(), *wz = pd.angular_velocity.z.data();
   const double *fx = pd.force.x.data(), *fy = pd.force.y.data(), *fz = pd.force.z.data();
   const double *tx = pd.torque.x.data(), *ty = pd.torque.y.data(), *tz = pd.torque.z.data();
+  const Vec3 *pf = in.pending_force, *pt = in.pending_torque;
+  const Vec3 g = in.weight;
   const double *rx = ref.x.data(), *ry = ref.y.data(), *rz = ref.z.data();
   const double dt = in.dt, hm = in.half_dt_m, hI = in.half_dt_I, lz = in.length_z, limit2 = in.half_skin2;
   std::int64_t beyond = 0, bad = 0;
 #pragma GCC ivdep
   for (std::size_t i = begin; i < end; ++i) {
-    const double ux = vx[i] + hm * fx[i], uy = vy[i] + hm * fy[i], uz = vz[i] + hm * fz[i];
-    const double ox = wx[i] + hI * tx[i], oy = wy[i] + hI * ty[i], oz = wz[i] + hI * tz[i];
+    double ux, uy, uz, ox, oy, oz;
+    if constexpr (Pending) {
+      const double gx = g.x + pf[i].x, gy = g.y + pf[i].y, gz = g.z + pf[i].z;
+      const double sx = pt[i].x, sy = pt[i].y, sz = pt[i].z;
+      ux = (vx[i] + hm * gx) + hm * gx, uy = (vy[i] + hm * gy) + hm * gy, uz = (vz[i] + hm * gz) + hm * gz;
+      ox = (wx[i] + hI * sx) + hI * sx, oy = (wy[i] + hI * sy) + hI * sy, oz = (wz[i] + hI * sz) + hI * sz;
+    } else {
+      ux = vx[i] + hm * fx[i], uy = vy[i] + hm * fy[i], uz = vz[i] + hm * fz[i];
+      ox = wx[i] + hI * tx[i], oy = wy[i] + hI * ty[i], oz = wz[i] + hI * tz[i];
+    }
     vx[i] = ux;
     vy[i] = uy;
     vz[i] = uz;
@@ -47,12 +60,12 @@ __attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, c
 
 RHEODRUM_SIMD DriftCounts drift_simd(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
                                      std::size_t end) {
-  return drift_loop(pd, ref, in, begin, end);
+  return in.pending_force ? drift_loop<true>(pd, ref, in, begin, end) : drift_loop<false>(pd, ref, in, begin, end);
 }
 
 DriftCounts drift_portable(ParticleData& pd, const VecArray& ref, const DriftInput& in, std::size_t begin,
                            std::size_t end) {
-  return drift_loop(pd, ref, in, begin, end);
+  return in.pending_force ? drift_loop<true>(pd, ref, in, begin, end) : drift_loop<false>(pd, ref, in, begin, end);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "NeighbourList.hpp"
 #include "ParticleData.hpp"
 #include "Simd.hpp"
+#include "TeamBarrier.hpp"
 #include "ThreadRanges.hpp"
 
 namespace rheodrum {
@@ -309,7 +310,8 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
 // overlaps beyond the limit. ranges: the caller rebalances them.
 template <class Evaluator, class Also>
 void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
-                         PairForceBuffers& out, ThreadRanges& ranges, Offence& worst, const Also& also) {
+                         PairForceBuffers& out, ThreadRanges& ranges, TeamBarrier& barrier, Offence& worst,
+                         const Also& also) {
   const auto& chunk = nl.chunk_start();
   const bool simd = cpu_has_simd();
   double started = omp_get_wtime();
@@ -326,7 +328,7 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
   Offence local = also(std::size_t{chunk[c0]}, std::size_t{chunk[c1]});
   double busy = omp_get_wtime() - started;
   for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour) {
-#pragma omp barrier
+    barrier.wait();
     started = omp_get_wtime();
     for (std::size_t c = c0; c < c1; ++c)
       if (c % NeighbourList::chunk_colours == colour) add_chunk_forces(nl, c, out);
@@ -347,8 +349,10 @@ Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Eva
                             PairForceBuffers& out, ThreadRanges& ranges) {
   out.resize(nl.pair_count(), nl.chunk_count(), pd.size(), static_cast<std::size_t>(omp_get_max_threads()));
   Offence worst;
+  TeamBarrier barrier;
 #pragma omp parallel
-  pair_forces_in_team(pd, nl, law, in, out, ranges, worst, [](std::size_t, std::size_t) { return Offence{}; });
+  pair_forces_in_team(pd, nl, law, in, out, ranges, barrier, worst,
+                      [](std::size_t, std::size_t) { return Offence{}; });
   return worst;
 }
 

@@ -12,9 +12,13 @@ class Progress {
  public:
   Progress(std::int64_t total_steps, std::size_t particles, bool quiet, std::FILE* log = nullptr);
 
-  // Called every step with the step just completed; cheap unless it is time to print.
+  // A line may be printed after every `interval` steps, and after the last.
+  static constexpr std::int64_t interval = 256;
+
+  // Called with the step just completed, at least at each multiple of interval and at the
+  // last; cheap unless it is time to print.
   void update(std::int64_t step, double sim_time, const std::string& phase) {
-    if ((step & 255) == 0 || step == total_) maybe_print(step, sim_time, phase);
+    if (step % interval == 0 || step == total_) maybe_print(step, sim_time, phase);
   }
   void finish(std::int64_t step, double sim_time);
   // Particle-steps per second since construction.

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -157,10 +158,25 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     std::fflush(log.f);
   };
 
+  // The first step after k at which the run looks at the state (a sample, a checkpoint, a
+  // progress line, the end of the settling, a stop, the end): the steps up to it are one
+  // System::advance.
+  const auto next_look = [&](std::int64_t k) {
+    const auto next_multiple = [k](std::int64_t from, std::int64_t every) {  // from + j·every > k, j ≥ 1
+      return k < from ? from + every : from + ((k - from) / every + 1) * every;
+    };
+    std::int64_t next = std::min({ph.total(), next_multiple(0, Progress::interval),
+                                  next_multiple(0, c.checkpoint_interval),
+                                  next_multiple(ph.sampling_start(), c.sample_interval)});
+    if (k < ph.settle) next = std::min(next, ph.settle);  // the drum starts turning
+    if (o.stop_at >= 0) next = std::min(next, std::max(o.stop_at, k + 1));
+    return next;
+  };
+
   try {
     while (s.step_count() < ph.total()) {
       s.set_omega(s.step_count() < ph.settle ? 0.0 : c.omega());
-      s.step();
+      s.advance(next_look(s.step_count()) - s.step_count());
       const std::int64_t k = s.step_count();
       if (k > ph.sampling_start() && (k - ph.sampling_start()) % c.sample_interval == 0) {
         const std::int64_t index = (k - ph.sampling_start()) / c.sample_interval;

@@ -35,7 +35,7 @@ void System::initialise(bool rebuild_list) {
   wall_springs_.resize(pd_.size());
   if (rebuild_list || nl_.needs_rebuild(pd_.position)) build_list();
   prepare_ranges();  // step() prepares them too (a restored checkpoint skips this)
-  compute_forces(false);
+  compute_forces(AfterForces::store);
 }
 
 void System::prepare_ranges() {
@@ -63,9 +63,10 @@ void System::prepare_forces() {
   pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size(), static_cast<std::size_t>(omp_get_max_threads()));
 }
 
-void System::forces_in_team(bool kick, Offence& worst) {
+void System::forces_in_team(AfterForces after, Offence& worst) {
   // The pair loop (with the wall loop on the same ranges, so that the two are balanced
-  // together), then, once every pair force is summed, the gather.
+  // together), then, once every pair force is summed, the gather (unless the next drift
+  // reads the sums).
   const double a = p_.bead_radius();
   const double limit = p_.overlap_limit_fraction * p_.bead_diameter;
   const auto wall_forces = [&](std::size_t begin, std::size_t end) {  // the first terms of the sums
@@ -73,30 +74,32 @@ void System::forces_in_team(bool kick, Offence& worst) {
                                          pair_buf_.particle_force.data(), pair_buf_.particle_torque.data())
                    : Offence{};
   };
-  pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, worst, wall_forces);
-#pragma omp barrier
-  if (!worst.any()) gather(kick);
+  pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, barrier_, worst, wall_forces);
+  if (after == AfterForces::defer_kick) return;
+  barrier_.wait();
+  if (!worst.any()) gather(after == AfterForces::store_and_kick);
 }
 
-void System::finish_forces(const Offence& worst) {
+void System::finish_forces(const Offence& worst, AfterForces after) {
   if (worst.any()) report_blow_up(worst, "overlap");
+  kick_pending_ = after == AfterForces::defer_kick;
   // Each set of ranges on the times of the loops that used it (pairs and wall; drift, gather).
   pair_ranges_.rebalance();
   particle_ranges_.rebalance();
 }
 
-void System::compute_forces(bool kick) {
+void System::compute_forces(AfterForces after) {
   prepare_forces();
   Offence worst;
 #pragma omp parallel
-  forces_in_team(kick, worst);
-  finish_forces(worst);
+  forces_in_team(after, worst);
+  finish_forces(worst, after);
 }
 
 void System::gather(bool kick) {
   // Per particle: weight and contacts (wall, then pairs: summed in a fixed order by the pair
   // loop). Run by each thread of the team on its range.
-  const Vec3 weight = p_.bead_mass() * p_.gravity;
+  const Vec3 weight = p_.bead_weight();
   const double half_dt_m = 0.5 * p_.dt / p_.bead_mass();
   const double half_dt_I = 0.5 * p_.dt / p_.bead_inertia();
   const Vec3* pf = pair_buf_.particle_force.data();
@@ -116,7 +119,12 @@ void System::gather(bool kick) {
   particle_ranges_.record(omp_get_wtime() - started);
 }
 
-void System::step() {
+void System::advance(std::int64_t steps) {
+  for (std::int64_t k = 1; k <= steps; ++k)
+    step_once(k < steps ? AfterForces::defer_kick : AfterForces::store_and_kick);
+}
+
+void System::step_once(AfterForces after) {
   const double dt = p_.dt, lz = p_.length_z;
   const double half_dt_m = 0.5 * dt / p_.bead_mass();
   const double half_dt_I = 0.5 * dt / p_.bead_inertia();
@@ -125,13 +133,18 @@ void System::step() {
   const auto& w = pd_.angular_velocity;
   const VecArray& ref = nl_.reference_positions();
   const std::size_t n = pd_.size();
-  if (ref.size() != n) throw std::logic_error("System::step before System::initialise");
+  if (ref.size() != n) throw std::logic_error("System::advance before System::initialise");
 
   // First half kick and drift; on the way, whether a particle moved beyond half the skin since
   // the list was built and whether anything became non-finite (caught before it reaches the
   // neighbour list). Most steps keep the list: their forces follow in the same parallel region
   // (a region costs the threads of this machine a few microseconds to start).
-  const DriftInput in{dt, half_dt_m, half_dt_I, lz, nl_.half_skin2()};
+  DriftInput in{dt, half_dt_m, half_dt_I, lz, nl_.half_skin2()};
+  if (kick_pending_) {
+    in.pending_force = pair_buf_.particle_force.data();
+    in.pending_torque = pair_buf_.particle_torque.data();
+    in.weight = p_.bead_weight();
+  }
   std::int64_t beyond = 0, non_finite = 0;
   prepare_ranges();
   prepare_forces();
@@ -146,9 +159,10 @@ void System::step() {
     beyond += c.beyond_half_skin;
 #pragma omp atomic
     non_finite += c.non_finite;
-#pragma omp barrier
-    if (beyond == 0 && non_finite == 0) forces_in_team(true, worst);
+    barrier_.wait();
+    if (beyond == 0 && non_finite == 0) forces_in_team(after, worst);
   }
+  kick_pending_ = false;  // done by the drift
   if (non_finite > 0) {
     Offence bad;
     for (std::size_t i = 0; i < n && !bad.any(); ++i)
@@ -158,9 +172,9 @@ void System::step() {
   }
   wall_angle_ += wall_.omega() * dt;  // (the forces do not depend on the clock)
   ++step_;
-  if (beyond == 0) return finish_forces(worst);
+  if (beyond == 0) return finish_forces(worst, after);
   build_list();
-  compute_forces(true);
+  compute_forces(after);
 }
 
 void System::report_blow_up(const Offence& o, const char* what) const {

@@ -31,6 +31,7 @@ struct SystemParameters {
 
   double bead_radius() const { return 0.5 * bead_diameter; }
   double bead_mass() const;
+  Vec3 bead_weight() const { return bead_mass() * gravity; }
   double bead_inertia() const { return 0.4 * bead_mass() * bead_radius() * bead_radius(); }
 };
 
@@ -71,19 +72,28 @@ class System {
   // compute forces, so the next step can start with its half kick.
   void initialise(bool rebuild_list = true);
   // One velocity-Verlet step. Throws BlowUpError.
-  void step();
+  void step() { advance(1); }
+  // `steps` steps, the state complete at the end. Between two of them, the second half kick
+  // waits for the next step's drift, which does it in the same pass over the beads (the gather
+  // pass it saves was a tenth of a step). Throws BlowUpError, after which the state is not
+  // one to continue from.
+  void advance(std::int64_t steps);
 
   std::vector<ContactRecord> contacts() const;
   Energies energies() const;
 
  private:
-  // Forces and torques of the current state; with kick, also the second half kick.
-  void compute_forces(bool kick);
+  // What follows the forces of a step: stored in the particle data (as after initialise), also
+  // the second half kick, or that kick left to the next step's drift (kick_pending_).
+  enum class AfterForces { store, store_and_kick, defer_kick };
+  // Forces and torques of the current state.
+  void compute_forces(AfterForces after);
   // Its parts: before a parallel region; by each thread of the team; after it.
   void prepare_forces();
-  void forces_in_team(bool kick, Offence& worst);
-  void finish_forces(const Offence& worst);
+  void forces_in_team(AfterForces after, Offence& worst);
+  void finish_forces(const Offence& worst, AfterForces after);
   void gather(bool kick);  // by each thread of a team
+  void step_once(AfterForces after);
   void build_list();  // with the beads renumbered first, when sorting
   void prepare_ranges();
   [[noreturn]] void report_blow_up(const Offence& o, const char* what) const;
@@ -109,6 +119,8 @@ class System {
   // loop waits at its own barrier, so one split balanced on all of them would leave each one
   // out of balance.
   ThreadRanges pair_ranges_, particle_ranges_;
+  TeamBarrier barrier_;  // the barriers inside the step's parallel region
+  bool kick_pending_ = false;  // the last step's second half kick is the next drift's to do
   std::int64_t step_ = 0;
   double wall_angle_ = 0;
 };
