@@ -2,6 +2,7 @@
 // Particle state as structure-of-arrays: each component in its own contiguous array.
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <vector>
 
 #include "Vec3.hpp"
@@ -26,17 +27,15 @@ struct VecArray {
   bool operator==(const VecArray&) const = default;
 };
 
-// a[k] = old a[order[k]], through scratch (kept by the caller: no allocation per call).
+// a[k] = old a[order[k]], through scratch (kept by the caller: no allocation per call; it
+// then holds the old a). Parallel over k.
 template <class T>
 void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
-  scratch.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
+  const std::size_t n = order.size();
+  scratch.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
   a.swap(scratch);
-}
-inline void reorder(VecArray& a, const std::vector<std::uint32_t>& order, std::vector<double>& scratch) {
-  reorder(a.x, order, scratch);
-  reorder(a.y, order, scratch);
-  reorder(a.z, order, scratch);
 }
 
 struct ParticleData {
@@ -48,12 +47,33 @@ struct ParticleData {
   std::vector<std::int64_t> id;
 
   std::size_t size() const { return position.size(); }
-  // Bead k takes the state of bead order[k] (ids travel with their beads).
-  void reorder(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
-               std::vector<std::int64_t>& id_scratch) {
-    for (VecArray* a : {&position, &velocity, &angular_velocity, &force, &torque}) rheodrum::reorder(*a, order, scratch);
-    rheodrum::reorder(id, order, id_scratch);
+  // Bead k takes the state of bead order[k] (ids travel with their beads), written into spare,
+  // whose arrays are then swapped in (spare keeps the old ones: no allocation per call). One
+  // parallel loop over k for all arrays (it was serial, array by array: a tenth of a rebuild).
+  void reorder(const std::vector<std::uint32_t>& order, ParticleData& spare) {
+    const std::size_t n = order.size();
+    const auto from = components(), to = spare.components();
+    constexpr std::size_t arrays = std::tuple_size_v<decltype(from)>;
+    double* dst[arrays];
+    const double* src[arrays];
+    for (std::size_t a = 0; a < arrays; ++a) {
+      to[a]->resize(n);
+      dst[a] = to[a]->data();
+      src[a] = from[a]->data();
+    }
+    spare.id.resize(n);
+    std::int64_t* id_dst = spare.id.data();
+    const std::int64_t* id_src = id.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t o = order[k];
+      for (std::size_t a = 0; a < arrays; ++a) dst[a][k] = src[a][o];
+      id_dst[k] = id_src[o];
+    }
+    for (std::size_t a = 0; a < arrays; ++a) from[a]->swap(*to[a]);
+    id.swap(spare.id);
   }
+
   void resize(std::size_t n) {
     position.resize(n);
     velocity.resize(n);
@@ -62,6 +82,15 @@ struct ParticleData {
     torque.resize(n);
     id.resize(n);
     for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+  }
+
+ private:
+  std::array<std::vector<double>*, 15> components() {  // every double array, for reorder
+    std::array<std::vector<double>*, 15> c;
+    std::size_t k = 0;
+    for (VecArray* a : {&position, &velocity, &angular_velocity, &force, &torque})
+      for (std::vector<double>* v : {&a->x, &a->y, &a->z}) c[k++] = v;
+    return c;
   }
 };
 

@@ -46,7 +46,7 @@ void System::prepare_ranges() {
 void System::build_list() {
   if (!p_.sort_particles) return nl_.build(pd_.position);
   nl_.order_by_cells(pd_.position, order_);
-  pd_.reorder(order_, scratch_, id_scratch_);
+  pd_.reorder(order_, spare_particles_);
   reorder(wall_springs_, order_, spring_scratch_);
   nl_.build(pd_.position, order_);
 }
@@ -55,10 +55,6 @@ void System::prepare_forces() {
   if (p_.wall && near_wall_generation_ != nl_.generation()) {
     find_beads_near_wall(nl_.reference_positions(), wall_, p_.bead_radius(), nl_.skin(), near_wall_, wall_buf_);
     near_wall_generation_ = nl_.generation();
-  }
-  if (!p_.wall) {
-    wall_buf_.force.assign(pd_.size(), Vec3{});
-    wall_buf_.touching.assign(pd_.size(), 0);
   }
   pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size(), static_cast<std::size_t>(omp_get_max_threads()));
 }
@@ -204,7 +200,7 @@ std::vector<ContactRecord> System::contacts() const {
       const std::uint32_t k = pair_buf_.pair[m], i = nl_.first()[k], j = nl_.partner()[k];
       out.push_back({pd_.id[i], pd_.id[j], pair_buf_.force[m], pair_separation(p, nl_.length_z(), i, j)});
     });
-  for (std::size_t i = 0; i < pd_.size(); ++i)
+  for (const std::uint32_t i : near_wall_)  // the only beads the wall loop writes (WallForce.hpp)
     if (wall_buf_.touching[i]) out.push_back({pd_.id[i], -1, wall_buf_.force[i], pd_.position.get(i) - wall_buf_.contact_point[i]});
   return out;
 }

@@ -110,8 +110,7 @@ class System {
   std::size_t near_wall_generation_ = static_cast<std::size_t>(-1);  // the list generation they are for
   // Scratch of the renumbering, kept between rebuilds.
   std::vector<std::uint32_t> order_;
-  std::vector<double> scratch_;
-  std::vector<std::int64_t> id_scratch_;
+  ParticleData spare_particles_;
   std::vector<Vec3> spring_scratch_;
   // The particles of each thread: one set balanced on the time of the pair loop, the wall loop
   // and the pushes of the chunks (their cost per bead follows its contacts: the flowing layer's

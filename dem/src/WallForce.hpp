@@ -20,8 +20,9 @@ struct WallForceBuffers {
 
 // The beads that may touch the wall before the neighbour list is next rebuilt, in index order:
 // those within reach + skin of it at the list's reference positions (between two builds no
-// bead moves more than skin/2). Only they are looked at; the buffers of all others are zeroed
-// here, once per build, instead of being written every step (most beads are far from the wall).
+// bead moves more than skin/2). Only they are looked at, and only their entries of the buffers
+// are written (every step) and read (System::contacts): the others' are left as they are (most
+// beads are far from the wall, and zeroing the buffers for all at each build was serial).
 inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall, double radius, double skin,
                                  std::vector<std::uint32_t>& near, WallForceBuffers& out) {
   const std::size_t n = reference.size();
@@ -30,9 +31,9 @@ inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall
   for (std::size_t i = 0; i < n; ++i)
     if (reference.x[i] * reference.x[i] + reference.y[i] * reference.y[i] > from_axis * from_axis)
       near.push_back(static_cast<std::uint32_t>(i));
-  out.force.assign(n, Vec3{});
-  out.contact_point.assign(n, Vec3{});
-  out.touching.assign(n, 0);
+  out.force.resize(n);
+  out.contact_point.resize(n);
+  out.touching.resize(n);
 }
 
 // The wall forces on the near beads among particles begin .. end (run by each thread of a team
