@@ -12,8 +12,8 @@
 #include "BlowUp.hpp"
 #include "NeighbourList.hpp"
 #include "ParticleData.hpp"
+#include "RoundFlags.hpp"
 #include "Simd.hpp"
-#include "TeamBarrier.hpp"
 #include "ThreadRanges.hpp"
 
 namespace rheodrum {
@@ -22,7 +22,8 @@ namespace rheodrum {
 // packed into the slots from the range's first pair on, in pair order. A chunk's contacts are
 // pieces, one per thread range that holds some of its particles (a range need not end where a
 // chunk does): piece t of chunk c is the slots contact_begin[c * pieces + t] .. contact_end[..].
-// The sums per particle come after.
+// The sums per particle come after, then the flags by which the threads of a loop wait for
+// each other's parts of it (RoundFlags.hpp).
 struct PairForceBuffers {
   std::vector<std::uint32_t> pair;  // per slot: the contact's pair
   std::vector<Vec3> force;          // per slot: on the first member
@@ -31,8 +32,17 @@ struct PairForceBuffers {
   std::size_t pieces = 1;           // per chunk: the most threads
   std::vector<std::uint32_t> contact_begin, contact_end;  // per chunk and piece, all empty until a loop writes them
   std::vector<Vec3> particle_force, particle_torque;  // per particle: the sums over its contacts
+  std::uint64_t round = 0;                           // the loop's, one more for each
+  std::vector<std::uint64_t> chunk_ready;            // per chunk: its particles' sums zeroed, wall forces in
+  std::vector<std::uint64_t> chunk_pushed;           // per chunk: its contacts' forces added
+  std::vector<std::uint64_t> thread_done;            // per thread: the contacts of its range computed
 
+  // Before each loop (outside its parallel region).
   void resize(std::size_t pairs, std::size_t chunks, std::size_t particles, std::size_t threads) {
+    ++round;
+    chunk_ready.resize(std::max(chunk_ready.size(), chunks));  // flags of older rounds are never equal to this one
+    chunk_pushed.resize(std::max(chunk_pushed.size(), chunks));
+    thread_done.resize(std::max(thread_done.size(), threads));
     pair.resize(pairs);
     force.resize(pairs);
     torque.resize(pairs);
@@ -300,41 +310,78 @@ inline Offence worst_pair_overlap(const ParticleData& pd, const NeighbourList& n
   return worst;
 }
 
+// Whether thread t (of `threads`) may add chunk c's contact forces now: every piece of its
+// contacts computed (by t and the threads after it whose ranges reach into the chunk), the
+// sums of the later chunks it adds to zeroed (by their threads), and each chunk of a lower
+// colour that adds to particles of its own already added (so that each particle's sum runs
+// in colour order, whichever thread gets there first).
+inline bool chunk_may_be_pushed(const NeighbourList& nl, const ThreadRanges& ranges, PairForceBuffers& out,
+                                std::size_t c, std::size_t t, std::size_t threads, std::size_t own_end) {
+  constexpr std::size_t colours = NeighbourList::chunk_colours;
+  const auto& chunk = nl.chunk_start();
+  const std::size_t count = nl.chunk_count(), r = out.round;
+  for (std::size_t u = t + 1; u < threads; ++u) {
+    const auto [b, e] = ranges.range_of(u);
+    if (b >= chunk[c + 1]) break;
+    if (b < e && !is_done(out.thread_done[u], r)) return false;
+  }
+  const std::size_t reach = std::min(c + colours, count);  // a chunk's pairs reach colours - 1 chunks on
+  for (std::size_t k = own_end; k < reach; ++k)
+    if (!is_done(out.chunk_ready[k], r)) return false;
+  for (std::size_t k = c >= colours - 1 ? c - (colours - 1) : 0; k < reach; ++k)
+    if (k % colours < c % colours && !is_done(out.chunk_pushed[k], r)) return false;
+  return true;
+}
+
 // The pair forces summed per particle into out.particle_force and out.particle_torque, run by
-// every thread of a team (after out.resize for the list): each thread computes the contacts of
-// its range of particles, takes the chunks that start in its range, zeroes their particles'
-// sums, runs also(begin, end) on those particles (other per-particle work whose cost the same
-// ranges should balance; it may add to their sums first), then adds the pair forces of its
-// chunks colour by colour.
+// every thread of a team (after out.resize for the list): each thread takes the chunks that
+// start in its range, zeroes their particles' sums, runs also(begin, end) on those particles
+// (other per-particle work whose cost the same ranges should balance; it may add to their sums
+// first), computes the contacts of its range of particles, then adds the pair forces of its
+// chunks, colour by colour, each as soon as the flags say it may (chunk_may_be_pushed): the
+// threads wait for each other only where their chunks meet, not at barriers.
 // The sums are complete once the team has passed a barrier after this; worst collects the
 // overlaps beyond the limit. ranges: the caller rebalances them.
 template <class Evaluator, class Also>
 void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
-                         PairForceBuffers& out, ThreadRanges& ranges, TeamBarrier& barrier, Offence& worst,
-                         const Also& also) {
+                         PairForceBuffers& out, ThreadRanges& ranges, Offence& worst, const Also& also) {
   const auto& chunk = nl.chunk_start();
   const bool simd = cpu_has_simd();
-  double started = omp_get_wtime();
+  const double started = omp_get_wtime();
   const auto [begin, end] = ranges.range();
   const auto first_chunk_from = [&](std::size_t particle) {  // chunk_count() if none starts there or later
     return static_cast<std::size_t>(std::lower_bound(chunk.begin(), chunk.end() - 1, particle) - chunk.begin());
   };
   const std::size_t c0 = first_chunk_from(begin), c1 = first_chunk_from(end);
+  const auto t = static_cast<std::size_t>(omp_get_thread_num());  // threads beyond the ranges' team have none
+  const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+  const std::uint64_t round = out.round;
   std::fill(out.particle_force.begin() + chunk[c0], out.particle_force.begin() + chunk[c1], Vec3{});
   std::fill(out.particle_torque.begin() + chunk[c0], out.particle_torque.begin() + chunk[c1], Vec3{});
-  const auto piece = static_cast<std::size_t>(omp_get_thread_num());  // threads beyond the ranges' team have none
-  const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, begin, end, piece, out)
-                                   : pair_forces_skipping(pd, nl, law, in, begin, end, piece, out);
   Offence local = also(std::size_t{chunk[c0]}, std::size_t{chunk[c1]});
-  double busy = omp_get_wtime() - started;
-  for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour) {
-    barrier.wait();
-    started = omp_get_wtime();
-    for (std::size_t c = c0; c < c1; ++c)
-      if (c % NeighbourList::chunk_colours == colour) add_chunk_forces(nl, c, out);
-    busy += omp_get_wtime() - started;
+  for (std::size_t c = c0; c < c1; ++c) mark_done(out.chunk_ready[c], round);
+  const std::int64_t beyond = simd ? pair_forces_simd(pd, nl, law, in, begin, end, t, out)
+                                   : pair_forces_skipping(pd, nl, law, in, begin, end, t, out);
+  if (t < out.thread_done.size()) mark_done(out.thread_done[t], round);
+  double waited = 0;
+  for (std::size_t left = c1 - c0, idle = 0; left > 0;) {
+    bool pushed = false;
+    for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour)
+      for (std::size_t c = c0; c < c1; ++c)
+        if (c % NeighbourList::chunk_colours == colour && !is_done(out.chunk_pushed[c], round) &&
+            chunk_may_be_pushed(nl, ranges, out, c, t, threads, c1)) {
+          add_chunk_forces(nl, c, out);
+          mark_done(out.chunk_pushed[c], round);
+          --left;
+          pushed = true;
+        }
+    if (!pushed && left > 0) {  // waiting for another thread: not this range's cost
+      const double from = omp_get_wtime();
+      spin_wait(static_cast<std::uint32_t>(idle++));
+      waited += omp_get_wtime() - from;
+    }
   }
-  ranges.record(busy);
+  ranges.record(omp_get_wtime() - started - waited);
   if (beyond > 0) local.merge(worst_pair_overlap(pd, nl, in.radius, in.overlap_limit, nl.start()[begin],
                                                  nl.start()[end]));
   if (local.any()) {
@@ -349,10 +396,8 @@ Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Eva
                             PairForceBuffers& out, ThreadRanges& ranges) {
   out.resize(nl.pair_count(), nl.chunk_count(), pd.size(), static_cast<std::size_t>(omp_get_max_threads()));
   Offence worst;
-  TeamBarrier barrier;
 #pragma omp parallel
-  pair_forces_in_team(pd, nl, law, in, out, ranges, barrier, worst,
-                      [](std::size_t, std::size_t) { return Offence{}; });
+  pair_forces_in_team(pd, nl, law, in, out, ranges, worst, [](std::size_t, std::size_t) { return Offence{}; });
   return worst;
 }
 

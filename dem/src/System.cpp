@@ -70,7 +70,7 @@ void System::forces_in_team(AfterForces after, Offence& worst) {
                                          pair_buf_.particle_force.data(), pair_buf_.particle_torque.data())
                    : Offence{};
   };
-  pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, barrier_, worst, wall_forces);
+  pair_forces_in_team(pd_, nl_, bb_, PairLoopInput{a, limit}, pair_buf_, pair_ranges_, worst, wall_forces);
   if (after == AfterForces::defer_kick) return;
   barrier_.wait();
   if (!worst.any()) gather(after == AfterForces::store_and_kick);

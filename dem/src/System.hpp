@@ -9,6 +9,7 @@
 #include "DrumWall.hpp"
 #include "NeighbourList.hpp"
 #include "PairForce.hpp"
+#include "TeamBarrier.hpp"
 #include "ParticleData.hpp"
 #include "WallForce.hpp"
 
@@ -118,7 +119,7 @@ class System {
   // loop waits at its own barrier, so one split balanced on all of them would leave each one
   // out of balance.
   ThreadRanges pair_ranges_, particle_ranges_;
-  TeamBarrier barrier_;  // the barriers inside the step's parallel region
+  TeamBarrier barrier_;  // after the drift, and before a gather
   bool kick_pending_ = false;  // the last step's second half kick is the next drift's to do
   std::int64_t step_ = 0;
   double wall_angle_ = 0;

@@ -10,9 +10,8 @@
 #include <cstdint>
 
 #include <omp.h>
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
+
+#include "RoundFlags.hpp"
 
 namespace rheodrum {
 
@@ -41,7 +40,7 @@ class TeamBarrier {
     for (std::uint32_t spins = 0; generation_.load(std::memory_order_acquire) == generation;) {
       if (spins < limit) {
         ++spins;
-        pause();
+        cpu_relax();
       } else {
         generation_.wait(generation, std::memory_order_acquire);
       }
@@ -50,12 +49,6 @@ class TeamBarrier {
 
  private:
   static constexpr std::uint32_t spin_limit = 1u << 14;  // about 0.1–1 ms of pauses
-
-  static void pause() {
-#if defined(__x86_64__)
-    _mm_pause();
-#endif
-  }
 
   alignas(64) std::atomic<std::uint32_t> arrived_{0};
   alignas(64) std::atomic<std::uint32_t> generation_{0};

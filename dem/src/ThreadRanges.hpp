@@ -29,15 +29,20 @@ class ThreadRanges {
     busy_.assign(threads, 0.0);
   }
 
+  // Outside a parallel region: ranges fixed by hand, bounds[t] .. bounds[t + 1] for thread t
+  // (for a test that needs ranges to end at given particles); rebalance() moves them on.
+  void split_at(std::vector<std::size_t> bounds) {
+    bounds_ = std::move(bounds);
+    busy_.assign(bounds_.size() - 1, 0.0);
+  }
+
   // Inside a parallel region: the calling thread's range. A team other than the one prepared
   // for (nested, or fewer threads) has thread 0 do everything.
-  std::pair<std::size_t, std::size_t> range() const {
-    if (full_team()) {
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      return {bounds_[t], bounds_[t + 1]};
-    }
-    return omp_get_thread_num() == 0 ? std::pair{bounds_.front(), bounds_.back()}
-                                     : std::pair{bounds_.back(), bounds_.back()};
+  std::pair<std::size_t, std::size_t> range() const { return range_of(static_cast<std::size_t>(omp_get_thread_num())); }
+  // Inside a parallel region: the range of thread t of the calling team.
+  std::pair<std::size_t, std::size_t> range_of(std::size_t t) const {
+    if (full_team()) return {bounds_[t], bounds_[t + 1]};
+    return t == 0 ? std::pair{bounds_.front(), bounds_.back()} : std::pair{bounds_.back(), bounds_.back()};
   }
   // Inside a region: the seconds the calling thread spent on its range, added up over the
   // loops that share these ranges until the next rebalance().

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <thread>
 
 #include "ContactLaw.hpp"
 #include "PairForce.hpp"
@@ -51,6 +52,10 @@ ContactLaw glass_law() {
   p.ct = 0.5;
   p.mu = 0.3;
   return ContactLaw(p, true, 5e-6);
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
 // Each listed pair's force and torque (zeros where it does not touch), and the springs after.
@@ -206,12 +211,49 @@ TEST(PairLoops, ChunksAddEveryPairForceToBothMembers) {
     PairForceBuffers o;
     compute_pair_forces(again.pd, again.nl, law, in, o, split);
     omp_set_num_threads(was);
-    const auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-    };
-    EXPECT_TRUE(same(o.particle_force, out.particle_force)) << threads << " threads";
-    EXPECT_TRUE(same(o.particle_torque, out.particle_torque)) << threads << " threads";
+    EXPECT_TRUE(same_bits(o.particle_force, out.particle_force)) << threads << " threads";
+    EXPECT_TRUE(same_bits(o.particle_torque, out.particle_torque)) << threads << " threads";
   }
+}
+
+// The sums of one team of threads on the particle ranges bounds[t] .. bounds[t + 1], whose
+// `also` writes the first term of each of its particles' sums (it sets them: the same as adding
+// to zero); the last thread, held up, does it long after the others have computed their contacts.
+std::vector<Vec3> sums_with_first_terms(const std::vector<std::size_t>& bounds, bool hold_up_last) {
+  PairState s;
+  const ContactLaw law = glass_law();
+  const PairLoopInput in{0.5 * d, 0.05 * d};
+  const int was = omp_get_max_threads();
+  const int threads = static_cast<int>(bounds.size()) - 1;
+  omp_set_num_threads(threads);
+  ThreadRanges ranges;
+  ranges.split_at(bounds);
+  PairForceBuffers out;
+  out.resize(s.nl.pair_count(), s.nl.chunk_count(), s.pd.size(), static_cast<std::size_t>(threads));
+  Offence worst;
+#pragma omp parallel
+  pair_forces_in_team(s.pd, s.nl, law, in, out, ranges, worst, [&](std::size_t begin, std::size_t end) {
+    if (hold_up_last && omp_get_thread_num() == omp_get_num_threads() - 1)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (std::size_t i = begin; i < end; ++i) out.particle_force[i] = Vec3{1.0, 0.0, 0.0};
+    return Offence{};
+  });
+  omp_set_num_threads(was);
+  return out.particle_force;
+}
+
+TEST(PairLoops, NoForceReachesAParticleBeforeItsFirstTerm) {
+  // A thread adds its last chunk's forces to the next thread's first particles only once that
+  // thread has written their first terms: else they would be overwritten here (lost, in the
+  // engine, where the wall forces are added to zeroed sums).
+  // Ranges that end where chunks do (else the wait for the other thread's part of a chunk's
+  // contacts would hide a missing wait for the first terms) and ranges that do not.
+  const PairState s;
+  const std::size_t n = s.pd.size(), mid = s.nl.chunk_start()[s.nl.chunk_count() / 2];
+  const std::vector<Vec3> alone = sums_with_first_terms({0, n}, false);
+  for (const auto& bounds : std::vector<std::vector<std::size_t>>{{0, mid, n}, {0, mid - 1, n}, {0, n / 3, mid, n}})
+    EXPECT_TRUE(same_bits(sums_with_first_terms(bounds, true), alone)) << bounds.size() - 1 << " threads, "
+                                                                       << bounds[1] << " ..";
 }
 
 }  // namespace
