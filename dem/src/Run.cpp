@@ -189,14 +189,18 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
       if (k % c.checkpoint_interval == 0 && k < ph.total()) checkpoint();
       progress.update(k, s.time(), ph.name(k - 1));
       if (o.stop_at >= 0 && k >= o.stop_at && k < ph.total()) {
+        const double rate = progress.rate(k);  // of the stepping (the last checkpoint is output)
         checkpoint();
-        return {false, k - first, progress.rate(k)};
+        return {false, k - first, rate};
       }
     }
   } catch (const BlowUpError& e) {
     std::fprintf(log.f, "%s\n", e.what());
     throw;
   }
+  // The rate of the stepping: the final outputs below take 40 ms for the quick drum's 10 400
+  // beads, over 1 % of a benchmark's 10 000 steps.
+  const double rate = progress.rate(s.step_count());
   // The final state: a checkpoint (for --resume and for the next speed of a sweep), then
   // final.h5, whose presence says the run is complete.
   checkpoint();
@@ -215,7 +219,6 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   }
   writer.write(s, final_file, c.snapshots);
   progress.finish(s.step_count(), s.time());
-  const double rate = progress.rate(s.step_count());
   std::fprintf(log.f, "%s complete: %lld steps in this invocation, %.4g particle-steps/s\n\n", now_text().c_str(),
                static_cast<long long>(s.step_count() - first), rate);
   return {true, s.step_count() - first, rate};
