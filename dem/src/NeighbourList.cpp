@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
+
+#include <omp.h>
 
 namespace rheodrum {
 
@@ -22,10 +23,15 @@ bool NeighbourList::needs_rebuild(const VecArray& p) const {
 }
 
 std::array<double, 4> NeighbourList::bounding_box(const VecArray& p) {
-  if (p.size() == 0) return {0, 0, 0, 0};
-  const auto [x0, x1] = std::minmax_element(p.x.begin(), p.x.end());
-  const auto [y0, y1] = std::minmax_element(p.y.begin(), p.y.end());
-  return {*x0, *x1, *y0, *y1};
+  const std::size_t n = p.size();
+  if (n == 0) return {0, 0, 0, 0};
+  double x0 = p.x[0], x1 = p.x[0], y0 = p.y[0], y1 = p.y[0];
+#pragma omp parallel for schedule(static) reduction(min : x0, y0) reduction(max : x1, y1)
+  for (std::size_t i = 0; i < n; ++i) {
+    x0 = std::min(x0, p.x[i]), x1 = std::max(x1, p.x[i]);
+    y0 = std::min(y0, p.y[i]), y1 = std::max(y1, p.y[i]);
+  }
+  return {x0, x1, y0, y1};
 }
 
 void NeighbourList::bin(const VecArray& p) {
@@ -45,20 +51,43 @@ void NeighbourList::bin(const VecArray& p) {
   const double cz = lz_ / static_cast<double>(nz_);
   const std::size_t ncell = static_cast<std::size_t>(nx_ * ny_ * nz_);
 
-  // Counting sort into cells, x slowest, z fastest; members of a cell stay in index order.
+  // Counting sort into cells, x slowest, z fastest; members of a cell stay in index order. In
+  // parallel: each thread counts its block of particles into a histogram of its own, the
+  // histograms become each block's places in each cell (the earlier blocks' first), and each
+  // thread puts its particles there: the serial sort's result.
   cell_of_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i] - xmin) / rc), 0, nx_ - 1);
-    const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y[i] - ymin) / rc), 0, ny_ - 1);
-    const auto iz = std::clamp<std::int64_t>(static_cast<std::int64_t>(p.z[i] / cz), 0, nz_ - 1);
-    cell_of_[i] = static_cast<std::uint32_t>((ix * ny_ + iy) * nz_ + iz);
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_start_.resize(ncell + 1);
   cell_members_.resize(n);
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) cell_members_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  fill_.resize(ncell * static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num()), team = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t i0 = n * t / team, i1 = n * (t + 1) / team;
+    std::uint32_t* place = fill_.data() + t * ncell;  // this block's count, then next place, per cell
+    std::fill(place, place + ncell, 0u);
+    for (std::size_t i = i0; i < i1; ++i) {
+      const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i] - xmin) / rc), 0, nx_ - 1);
+      const auto iy = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.y[i] - ymin) / rc), 0, ny_ - 1);
+      const auto iz = std::clamp<std::int64_t>(static_cast<std::int64_t>(p.z[i] / cz), 0, nz_ - 1);
+      cell_of_[i] = static_cast<std::uint32_t>((ix * ny_ + iy) * nz_ + iz);
+      ++place[cell_of_[i]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::uint32_t next = 0;
+      for (std::size_t c = 0; c < ncell; ++c) {
+        cell_start_[c] = next;
+        for (std::size_t b = 0; b < team; ++b) {
+          const std::uint32_t count = fill_[b * ncell + c];
+          fill_[b * ncell + c] = next;
+          next += count;
+        }
+      }
+      cell_start_[ncell] = next;
+    }
+    for (std::size_t i = i0; i < i1; ++i) cell_members_[place[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  }
 }
 
 void NeighbourList::order_by_cells(const VecArray& p, std::vector<std::uint32_t>& order) {
@@ -76,9 +105,12 @@ void NeighbourList::bin_renumbered(const VecArray& p, const std::vector<std::uin
   if (!renumbered) return bin(p);
   const std::size_t n = p.size();
   fill_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) fill_[k] = cell_of_[(*order)[k]];
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    fill_[k] = cell_of_[(*order)[k]];
+    cell_members_[k] = static_cast<std::uint32_t>(k);
+  }
   cell_of_.swap(fill_);
-  std::iota(cell_members_.begin(), cell_members_.end(), 0u);
 }
 
 void NeighbourList::build(const VecArray& p) { build_pairs(p, nullptr); }

@@ -2,6 +2,7 @@
 // index, partners ascending), also for particles with more neighbours than its first pass has
 // room for; and the contact springs follow their pairs across rebuilds and renumbering.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -85,6 +86,28 @@ TEST(NeighbourList, ListsEveryPairWithinReachOnce) {
       EXPECT_GT(most, 30u) << "the dense case should overflow the slots";
     }
   }
+}
+
+// The binning is parallel (a histogram per thread): the order is the same for any team, and
+// a permutation of the particles.
+TEST(NeighbourList, CellOrderIsTheSameForAnyNumberOfThreads) {
+  const VecArray p = cloud(900, 5);
+  const int was = omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> orders;
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    NeighbourList nl(d, 0.1 * d, lz);
+    orders.emplace_back();
+    nl.order_by_cells(p, orders.back());
+  }
+  omp_set_num_threads(was);
+  std::vector<std::uint32_t> sorted = orders[0];
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::uint32_t> all(p.size());
+  std::iota(all.begin(), all.end(), 0u);
+  EXPECT_EQ(sorted, all);
+  EXPECT_EQ(orders[1], orders[0]);
+  EXPECT_EQ(orders[2], orders[0]);
 }
 
 // Renumbered as order_by_cells says, the list reuses that binning; given other positions with
