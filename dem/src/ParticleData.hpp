@@ -47,12 +47,14 @@ struct ParticleData {
   std::vector<std::int64_t> id;
 
   std::size_t size() const { return position.size(); }
-  // Bead k takes the state of bead order[k] (ids travel with their beads), written into spare,
-  // whose arrays are then swapped in (spare keeps the old ones: no allocation per call). One
-  // parallel loop over k for all arrays (it was serial, array by array: a tenth of a rebuild).
-  void reorder(const std::vector<std::uint32_t>& order, ParticleData& spare) {
+  // Bead k takes the position, velocity, spin and id of bead order[k], written into spare,
+  // whose arrays are then swapped in (spare keeps the old ones: no allocation per call), in one
+  // parallel loop over k (it was serial, array by array: a tenth of a rebuild). Force and
+  // torque are left as they were, no longer any bead's: for a renumbering that a force
+  // computation follows (they were a third of the work, and cold in cache).
+  void renumber_for_new_forces(const std::vector<std::uint32_t>& order, ParticleData& spare) {
     const std::size_t n = order.size();
-    const auto from = components(), to = spare.components();
+    const auto from = state(), to = spare.state();
     constexpr std::size_t arrays = std::tuple_size_v<decltype(from)>;
     double* dst[arrays];
     const double* src[arrays];
@@ -85,10 +87,10 @@ struct ParticleData {
   }
 
  private:
-  std::array<std::vector<double>*, 15> components() {  // every double array, for reorder
-    std::array<std::vector<double>*, 15> c;
+  std::array<std::vector<double>*, 9> state() {  // the double arrays that renumbering carries
+    std::array<std::vector<double>*, 9> c;
     std::size_t k = 0;
-    for (VecArray* a : {&position, &velocity, &angular_velocity, &force, &torque})
+    for (VecArray* a : {&position, &velocity, &angular_velocity})
       for (std::vector<double>* v : {&a->x, &a->y, &a->z}) c[k++] = v;
     return c;
   }

@@ -46,7 +46,7 @@ void System::prepare_ranges() {
 void System::build_list() {
   if (!p_.sort_particles) return nl_.build(pd_.position);
   nl_.order_by_cells(pd_.position, order_);
-  pd_.reorder(order_, spare_particles_);
+  pd_.renumber_for_new_forces(order_, spare_particles_);  // compute_forces follows every build_list
   reorder(wall_springs_, order_, spring_scratch_);
   nl_.build(pd_.position, order_);
 }

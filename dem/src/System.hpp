@@ -95,7 +95,7 @@ class System {
   void finish_forces(const Offence& worst, AfterForces after);
   void gather(bool kick);  // by each thread of a team
   void step_once(AfterForces after);
-  void build_list();  // with the beads renumbered first, when sorting
+  void build_list();  // with the beads renumbered first, when sorting (forces then stale: compute_forces follows)
   void prepare_ranges();
   [[noreturn]] void report_blow_up(const Offence& o, const char* what) const;
 
