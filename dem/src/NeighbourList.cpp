@@ -202,20 +202,23 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
     }
     std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
     std::fill(first.begin() + start[i], first.begin() + start[i + 1], static_cast<std::uint32_t>(i));
-    std::fill(springs.begin() + start[i], springs.begin() + start[i + 1], Vec3{});
-    // Carry the contact history over from the previous list: a pair's spring is its first
-    // member's view, so it turns round where renumbering made the members change places.
-    if (carry)
-      for (std::uint32_t m = start[i]; m < start[i + 1]; ++m) {
+    // Carry the contact history over from the previous list (each new spring written once): a
+    // pair's spring is its first member's view, so it turns round where renumbering made the
+    // members change places. New pairs start at zero.
+    for (std::uint32_t m = start[i]; m < start[i + 1]; ++m) {
+      Vec3 spring{};
+      if (carry) {
         const std::uint32_t a = old_of(static_cast<std::uint32_t>(i)), b = old_of(partner[m]);
         const std::uint32_t f = std::min(a, b), g = std::max(a, b);
         const auto begin = pair_j_.begin() + start_[f], end = pair_j_.begin() + start_[f + 1];
         const auto o = std::lower_bound(begin, end, g);
         if (o != end && *o == g) {
           const Vec3 s = springs_[static_cast<std::size_t>(o - pair_j_.begin())];
-          springs[m] = a < b ? s : -s;
+          spring = a < b ? s : -s;
         }
       }
+      springs[m] = spring;
+    }
   }
   start_.swap(start);
   pair_j_.swap(partner);
