@@ -1,9 +1,10 @@
 #pragma once
 // The generic pair loop: owns the iteration over the neighbour list and the threading, and
 // asks an evaluator for the force of each contact (HOOMD's PotentialPair pattern). The
-// contacts of each chunk of the list are packed, then their forces added to both members,
-// chunks of one colour at a time (NeighbourList.hpp): no atomics, and each particle sums its
-// forces in a fixed order, the same for any number of threads.
+// contacts of each chunk of the list are packed, then their forces added to both members, each
+// chunk after the chunks of lower colour it shares particles with (NeighbourList.hpp), which
+// flags tell: no atomics, no barriers, and each particle sums its forces in a fixed order, the
+// same for any number of threads.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -9,8 +9,8 @@
 #include "DrumWall.hpp"
 #include "NeighbourList.hpp"
 #include "PairForce.hpp"
-#include "TeamBarrier.hpp"
 #include "ParticleData.hpp"
+#include "TeamBarrier.hpp"
 #include "WallForce.hpp"
 
 namespace rheodrum {
@@ -115,8 +115,8 @@ class System {
   std::vector<Vec3> spring_scratch_;
   // The particles of each thread: one set balanced on the time of the pair loop, the wall loop
   // and the pushes of the chunks (their cost per bead follows its contacts: the flowing layer's
-  // cost more), one on the time of the drift and the gather (the same for every bead). Each
-  // loop waits at its own barrier, so one split balanced on all of them would leave each one
+  // cost more), one on the time of the drift and the gather (the same for every bead). The
+  // drift waits at a barrier of its own, so one split balanced on all of them would leave it
   // out of balance.
   ThreadRanges pair_ranges_, particle_ranges_;
   TeamBarrier barrier_;  // after the drift, and before a gather
