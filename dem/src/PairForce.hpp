@@ -365,6 +365,7 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
                                    : pair_forces_skipping(pd, nl, law, in, begin, end, t, out);
   if (t < out.thread_done.size()) mark_done(out.thread_done[t], round);
   double waited = 0;
+  const std::uint32_t limit = spin_limit(static_cast<std::uint32_t>(threads));
   for (std::size_t left = c1 - c0, idle = 0; left > 0;) {
     bool pushed = false;
     for (std::size_t colour = 0; colour < NeighbourList::chunk_colours; ++colour)
@@ -378,7 +379,7 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
         }
     if (!pushed && left > 0) {  // waiting for another thread: not this range's cost
       const double from = omp_get_wtime();
-      spin_wait(static_cast<std::uint32_t>(idle++));
+      spin_wait(static_cast<std::uint32_t>(idle++), limit);
       waited += omp_get_wtime() - from;
     }
   }

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cstdint>
 #include <thread>
+
+#include <omp.h>
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -26,11 +28,23 @@ inline void cpu_relax() {
 #endif
 }
 
-// The n-th wait of a spin loop that has long waited: after many, give the core away (more
-// threads than cores: the one waited for may need it).
-inline void spin_wait(std::uint32_t n) {
-  if (n < (1u << 12)) {
-    for (int k = 0; k < 16; ++k) cpu_relax();
+// How many cpu_relax() a thread of a team of `team` spends waiting for another before it gives
+// its core away: about 0.1–1 ms where each thread has a core (far longer than the loops are
+// out of balance), a few where there are more threads than cores (the one waited for may need
+// the core). The number of cores is asked once: omp_get_num_procs() is a system call (1.2 µs
+// here), and a waiting thread that makes it notices its release that much later.
+inline std::uint32_t spin_limit(std::uint32_t team) {
+  static const auto cores = static_cast<std::uint32_t>(omp_get_num_procs());
+  return team <= cores ? 1u << 14 : 64;
+}
+
+// The n-th wait of a loop that polls flags between waits: 16 pauses (polling the other
+// threads' cache lines less often slows their writes less) while 16 n < limit (spin_limit),
+// then the core given away.
+inline void spin_wait(std::uint32_t n, std::uint32_t limit) {
+  constexpr std::uint32_t burst = 16;
+  if (n < limit / burst) {
+    for (std::uint32_t k = 0; k < burst; ++k) cpu_relax();
   } else {
     std::this_thread::yield();
   }

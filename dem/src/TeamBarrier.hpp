@@ -19,7 +19,8 @@ namespace rheodrum {
 class TeamBarrier {
  public:
   TeamBarrier() = default;
-  // A copy is a new barrier (no thread can be waiting on one that is copied).
+  // A copy is a new barrier, so that an owner (System) can be returned by value; no thread can
+  // be waiting on a barrier that is being copied.
   TeamBarrier(const TeamBarrier&) {}
   TeamBarrier& operator=(const TeamBarrier&) { return *this; }
 
@@ -36,8 +37,7 @@ class TeamBarrier {
       generation_.notify_all();  // no system call unless a thread sleeps
       return;
     }
-    // With more threads than cores a spinning thread may keep the last one from running.
-    const std::uint32_t limit = team <= static_cast<std::uint32_t>(omp_get_num_procs()) ? spin_limit : 64;
+    const std::uint32_t limit = spin_limit(team);
     for (std::uint32_t spins = 0; generation_.load(std::memory_order_acquire) == generation;) {
       if (spins < limit) {
         ++spins;
@@ -49,8 +49,6 @@ class TeamBarrier {
   }
 
  private:
-  static constexpr std::uint32_t spin_limit = 1u << 14;  // about 0.1–1 ms of pauses
-
   alignas(64) std::atomic<std::uint32_t> arrived_{0};
   alignas(64) std::atomic<std::uint32_t> generation_{0};
 };

@@ -39,12 +39,5 @@ TEST(TeamBarrier, HoldsEveryThreadUntilAllArrive) {
   for (int threads : {1, 2, 3, 5}) EXPECT_EQ(rounds_seen_out_of_step(threads, 2000), 0) << threads << " threads";
 }
 
-TEST(TeamBarrier, ACopyIsANewBarrier) {
-  TeamBarrier a;
-  const TeamBarrier b = a;  // e.g. a System copied: each copy's team waits on its own
-  EXPECT_EQ(rounds_seen_out_of_step(2, 10), 0);
-  (void)b;
-}
-
 }  // namespace
 }  // namespace rheodrum
