@@ -38,8 +38,9 @@ struct PairForceBuffers {
   std::vector<std::uint64_t> chunk_pushed;           // per chunk: its contacts' forces added
   std::vector<std::uint64_t> thread_done;            // per thread: the contacts of its range computed
 
-  // Before each loop (outside its parallel region).
-  void resize(std::size_t pairs, std::size_t chunks, std::size_t particles, std::size_t threads) {
+  // Before each loop over nl (outside its parallel region): sizes, empty pieces, a new round.
+  void prepare(const NeighbourList& nl, std::size_t particles, std::size_t threads) {
+    const std::size_t pairs = nl.pair_count(), chunks = nl.chunk_count();
     ++round;
     chunk_ready.resize(std::max(chunk_ready.size(), chunks));  // flags of older rounds are never equal to this one
     chunk_pushed.resize(std::max(chunk_pushed.size(), chunks));
@@ -335,7 +336,7 @@ inline bool chunk_may_be_pushed(const NeighbourList& nl, const ThreadRanges& ran
 }
 
 // The pair forces summed per particle into out.particle_force and out.particle_torque, run by
-// every thread of a team (after out.resize for the list): each thread takes the chunks that
+// every thread of a team (after out.prepare for the list): each thread takes the chunks that
 // start in its range, zeroes their particles' sums, runs also(begin, end) on those particles
 // (other per-particle work whose cost the same ranges should balance; it may add to their sums
 // first), computes the contacts of its range of particles, then adds the pair forces of its
@@ -396,7 +397,7 @@ void pair_forces_in_team(const ParticleData& pd, NeighbourList& nl, const Evalua
 template <class Evaluator>
 Offence compute_pair_forces(const ParticleData& pd, NeighbourList& nl, const Evaluator& law, const PairLoopInput& in,
                             PairForceBuffers& out, ThreadRanges& ranges) {
-  out.resize(nl.pair_count(), nl.chunk_count(), pd.size(), static_cast<std::size_t>(omp_get_max_threads()));
+  out.prepare(nl, pd.size(), static_cast<std::size_t>(omp_get_max_threads()));
   Offence worst;
 #pragma omp parallel
   pair_forces_in_team(pd, nl, law, in, out, ranges, worst, [](std::size_t, std::size_t) { return Offence{}; });

@@ -56,7 +56,7 @@ void System::prepare_forces() {
     find_beads_near_wall(nl_.reference_positions(), wall_, p_.bead_radius(), nl_.skin(), near_wall_, wall_buf_);
     near_wall_generation_ = nl_.generation();
   }
-  pair_buf_.resize(nl_.pair_count(), nl_.chunk_count(), pd_.size(), static_cast<std::size_t>(omp_get_max_threads()));
+  pair_buf_.prepare(nl_, pd_.size(), static_cast<std::size_t>(omp_get_max_threads()));
 }
 
 void System::forces_in_team(AfterForces after, Offence& worst) {

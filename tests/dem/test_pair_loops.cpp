@@ -69,7 +69,7 @@ template <class Loop>
 PairResult run(const Loop& loop, const std::vector<std::size_t>& bounds) {
   PairState s;
   PairForceBuffers out;
-  out.resize(s.nl.pair_count(), s.nl.chunk_count(), s.pd.size(), bounds.size() - 1);
+  out.prepare(s.nl, s.pd.size(), bounds.size() - 1);
   for (std::size_t t = 0; t + 1 < bounds.size(); ++t) loop(s, out, bounds[t], bounds[t + 1], t);
   PairResult r;
   r.force.assign(s.nl.pair_count(), Vec3{});
@@ -229,7 +229,7 @@ std::vector<Vec3> sums_with_first_terms(const std::vector<std::size_t>& bounds, 
   ThreadRanges ranges;
   ranges.split_at(bounds);
   PairForceBuffers out;
-  out.resize(s.nl.pair_count(), s.nl.chunk_count(), s.pd.size(), static_cast<std::size_t>(threads));
+  out.prepare(s.nl, s.pd.size(), static_cast<std::size_t>(threads));
   Offence worst;
 #pragma omp parallel
   pair_forces_in_team(s.pd, s.nl, law, in, out, ranges, worst, [&](std::size_t begin, std::size_t end) {
