@@ -58,12 +58,12 @@ void NeighbourList::bin(const VecArray& p) {
   cell_of_.resize(n);
   cell_start_.resize(ncell + 1);
   cell_members_.resize(n);
-  fill_.resize(ncell * static_cast<std::size_t>(omp_get_max_threads()));
+  cell_scratch_.resize(ncell * static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num()), team = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t i0 = n * t / team, i1 = n * (t + 1) / team;
-    std::uint32_t* place = fill_.data() + t * ncell;  // this block's count, then next place, per cell
+    std::uint32_t* place = cell_scratch_.data() + t * ncell;  // this block's count, then next place, per cell
     std::fill(place, place + ncell, 0u);
     for (std::size_t i = i0; i < i1; ++i) {
       const auto ix = std::clamp<std::int64_t>(static_cast<std::int64_t>((p.x[i] - xmin) / rc), 0, nx_ - 1);
@@ -79,8 +79,8 @@ void NeighbourList::bin(const VecArray& p) {
       for (std::size_t c = 0; c < ncell; ++c) {
         cell_start_[c] = next;
         for (std::size_t b = 0; b < team; ++b) {
-          const std::uint32_t count = fill_[b * ncell + c];
-          fill_[b * ncell + c] = next;
+          const std::uint32_t count = cell_scratch_[b * ncell + c];
+          cell_scratch_[b * ncell + c] = next;
           next += count;
         }
       }
@@ -98,19 +98,20 @@ void NeighbourList::order_by_cells(const VecArray& p, std::vector<std::uint32_t>
 
 void NeighbourList::bin_renumbered(const VecArray& p, const std::vector<std::uint32_t>* order) {
   // Renumbered as order_by_cells said, the same positions fill the same cells, now in order:
-  // the cells follow the beads, and the binning need not be done again (it is serial). The
-  // same bounding box, to the bit, tells the positions are those binned.
+  // the cells follow the beads, and the binning need not be done again (a quarter of its cost,
+  // measured: 13–18 against 59–78 µs a build). The same bounding box, to the bit, tells the
+  // positions are those binned.
   const bool renumbered = binned_for_order_ && order && *order == cell_members_ && bounding_box(p) == box_;
   binned_for_order_ = false;
   if (!renumbered) return bin(p);
   const std::size_t n = p.size();
-  fill_.resize(n);
+  cell_scratch_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
-    fill_[k] = cell_of_[(*order)[k]];
+    cell_scratch_[k] = cell_of_[(*order)[k]];
     cell_members_[k] = static_cast<std::uint32_t>(k);
   }
-  cell_of_.swap(fill_);
+  cell_of_.swap(cell_scratch_);
 }
 
 void NeighbourList::build(const VecArray& p) { build_pairs(p, nullptr); }

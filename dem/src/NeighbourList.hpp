@@ -86,7 +86,8 @@ class NeighbourList {
   std::int64_t nx_ = 0, ny_ = 0, nz_ = 0;  // cells
   std::array<double, 4> box_{};             // of the last binning
   bool binned_for_order_ = false;           // order_by_cells binned, no build since
-  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_, fill_;
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_of_, candidates_;
+  std::vector<std::uint32_t> cell_scratch_;  // bin's per-thread cell histograms; bin_renumbered's new cells
   std::vector<std::uint32_t> spare_start_, spare_j_, spare_i_;  // the list before last, reused
   std::vector<Vec3> spare_springs_;
 };
