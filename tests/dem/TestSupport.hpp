@@ -2,6 +2,7 @@
 // Shared by the DEM tests: a tiny drum case, and running the `dem` command.
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,8 +10,18 @@
 #include <vector>
 
 #include "CaseConfig.hpp"
+#include "ParticleData.hpp"
 
 namespace rheodrum::test {
+
+// The same values to the bit (results that must not depend on how the work was split).
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+inline bool same_bits(const VecArray& a, const VecArray& b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
 
 inline std::string quick_case_path() { return std::string(RHEODRUM_SOURCE_DIR) + "/cases/drum-d60/dem.toml"; }
 inline std::string paper_case_path() { return std::string(RHEODRUM_SOURCE_DIR) + "/cases/drum14rpm/dem.toml"; }

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <vector>
 
 #include "LatticeFill.hpp"
@@ -26,14 +25,7 @@ System filled_drum() {
   return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-bool same_bits(const VecArray& a, const VecArray& b) {
-  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
+using test::same_bits;
 
 TEST(Advance, ManyStepsAtOnceGiveTheBitsOfSingleSteps) {
   const int steps = 3000;  // the beads fall off the lattice: contacts, rebuilds

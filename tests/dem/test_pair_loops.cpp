@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <thread>
 
 #include "ContactLaw.hpp"
 #include "PairForce.hpp"
+#include "TestSupport.hpp"
 
 namespace rheodrum {
 namespace {
@@ -54,9 +54,7 @@ ContactLaw glass_law() {
   return ContactLaw(p, true, 5e-6);
 }
 
-bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-}
+using test::same_bits;
 
 // Each listed pair's force and torque (zeros where it does not touch), and the springs after.
 struct PairResult {
@@ -143,14 +141,11 @@ TEST(PairLoops, SimdLoopGivesTheSameBitsForAnySplitBetweenThreads) {
     pair_forces_simd(s.pd, s.nl, law, in, a, b, t, out);
   };
   const PairResult whole = run(loop, {0, particles});
-  const auto same = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-    return std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
-  };
   for (std::size_t cut = 1; cut < particles; cut += 7) {  // through chunks and at their ends
     const PairResult split = run(loop, {0, cut, std::min(cut + 40, particles), particles});
-    ASSERT_TRUE(same(split.force, whole.force)) << "threads split at particle " << cut;
-    ASSERT_TRUE(same(split.torque, whole.torque)) << "threads split at particle " << cut;
-    ASSERT_TRUE(same(split.springs, whole.springs)) << "threads split at particle " << cut;
+    ASSERT_TRUE(same_bits(split.force, whole.force)) << "threads split at particle " << cut;
+    ASSERT_TRUE(same_bits(split.torque, whole.torque)) << "threads split at particle " << cut;
+    ASSERT_TRUE(same_bits(split.springs, whole.springs)) << "threads split at particle " << cut;
   }
 }
 
