@@ -25,6 +25,7 @@ Foam::functionObjects::granularSteadiness::granularSteadiness
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict),
     alphaName_("alpha.granular"),
     rho_(0),
     window_(0),
@@ -34,12 +35,21 @@ Foam::functionObjects::granularSteadiness::granularSteadiness
     steadySince_(-1)
 {
     read(dict);
+    writeHeader(file(), "Granular phase: kinetic energy, centre of mass, changes over the window");
+    writeCommented(file(), "Time");
+    writeTabbed(file(), "energy");
+    writeTabbed(file(), "centre_x");
+    writeTabbed(file(), "centre_y");
+    writeTabbed(file(), "energy_change");
+    writeTabbed(file(), "centre_change");
+    file() << endl;
 }
 
 
 bool Foam::functionObjects::granularSteadiness::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
     alphaName_ = dict.lookupOrDefault<word>("alpha", "alpha.granular");
     rho_ = dict.get<scalar>("rho");
     const scalar omega = dict.get<scalar>("omega");
@@ -88,6 +98,8 @@ bool Foam::functionObjects::granularSteadiness::execute()
 
     scalar dE, dC;
     change(dE, dC);
+    writeCurrentTime(file());
+    file() << tab << energy << tab << centre.x() << tab << centre.y() << tab << dE << tab << dC << endl;
     if (dE >= 0 && dE < tolerance_ && dC < tolerance_ && steadySince_ < 0)
     {
         steadySince_ = t;

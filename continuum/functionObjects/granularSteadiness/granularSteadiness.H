@@ -8,7 +8,9 @@ Description
     Judges the steadiness of the granular phase: its kinetic energy and its centre of mass,
     recorded every time step, must stay within a relative tolerance over a trailing window
     (default: half a revolution). Prints them every write; says once when the flow became
-    steady and, with stopWhenSteady, writes and ends the run there.
+    steady and, with stopWhenSteady, writes and ends the run there. Every step's values go to
+    postProcessing/granularSteadiness/<startTime>/granularSteadiness.dat (time, kinetic
+    energy [J/m], centre of mass x y [m], and the window's relative changes, -1 until full).
 
     \verbatim
     granularSteadiness
@@ -33,6 +35,7 @@ SourceFiles
 #define functionObjects_granularSteadiness_H
 
 #include "fvMeshFunctionObject.H"
+#include "writeFile.H"
 #include "vector.H"
 
 #include <deque>
@@ -44,7 +47,8 @@ namespace functionObjects
 
 class granularSteadiness
 :
-    public fvMeshFunctionObject
+    public fvMeshFunctionObject,
+    public writeFile
 {
     struct sample { scalar t, energy; vector centre; };
 
