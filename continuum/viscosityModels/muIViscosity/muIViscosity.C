@@ -15,6 +15,28 @@ namespace viscosityModels
 }
 }
 
+const Foam::Enum<Foam::viscosityModels::muIViscosity::regularisationType>
+Foam::viscosityModels::muIViscosity::regularisationTypeNames
+({
+    { regularisationType::viscosityCap, "viscosityCap" },
+    { regularisationType::minStrainRate, "minStrainRate" },
+    { regularisationType::none, "none" },
+});
+
+const Foam::Enum<Foam::viscosityModels::muIViscosity::pressureType>
+Foam::viscosityModels::muIViscosity::pressureTypeNames
+({
+    { pressureType::total, "total" },
+    { pressureType::granular, "granular" },
+});
+
+const Foam::Enum<Foam::viscosityModels::muIViscosity::interfaceType>
+Foam::viscosityModels::muIViscosity::interfaceTypeNames
+({
+    { interfaceType::mixture, "mixture" },
+    { interfaceType::granular, "granular" },
+});
+
 namespace
 {
 // The derived class's law, seen by the OpenFOAM-free well-posedness formula.
@@ -42,21 +64,28 @@ void Foam::viscosityModels::muIViscosity::readCommon(const dictionary& dict)
     rho_ = dimensionedScalar("rho", dimDensity, dict);
     pMin_ = dimensionedScalar("pMin", dimPressure, dict);
     pName_ = dict.lookupOrDefault<word>("p", "p");
+    pressure_ = pressureTypeNames.getOrDefault("pressure", dict, pressureType::total);
+    rhoAmbient_ = dimensionedScalar("rhoAmbient", dimDensity, dict.lookupOrDefault<scalar>("rhoAmbient", 0));
+    interface_ = interfaceTypeNames.getOrDefault("interfaceViscosity", dict, interfaceType::mixture);
+    alphaSmall_ = dict.lookupOrDefault<scalar>("alphaSmall", 0.1);
+    alphaName_ = dict.lookupOrDefault<word>("alpha", "alpha." + dict.dictName());
+    if (pressure_ == pressureType::granular && rhoAmbient_.value() <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "pressure granular needs rhoAmbient > 0 (the ambient phase's density)" << exit(FatalIOError);
+    }
+    if (interface_ == interfaceType::granular && !(alphaSmall_ > 0 && alphaSmall_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "alphaSmall " << alphaSmall_ << " must be in (0, 1]" << exit(FatalIOError);
+    }
     nuMax_ = dimensionedScalar("nuMax", dimViscosity, dict);
     gammaDotMin_ =
         dimensionedScalar("gammaDotMin", dimless/dimTime, dict.lookupOrDefault<scalar>("gammaDotMin", 0));
 
     IMin_ = dict.lookupOrDefault<scalar>("IMin", 1e-6);
-    const word reg(dict.lookupOrDefault<word>("regularisation", "viscosityCap"));
-    if (reg == "viscosityCap") regularisation_ = regularisationType::viscosityCap;
-    else if (reg == "minStrainRate") regularisation_ = regularisationType::minStrainRate;
-    else if (reg == "none") regularisation_ = regularisationType::none;
-    else
-    {
-        FatalIOErrorInFunction(dict)
-            << "regularisation " << reg << " is not one of viscosityCap, minStrainRate, none"
-            << exit(FatalIOError);
-    }
+    regularisation_ =
+        regularisationTypeNames.getOrDefault("regularisation", dict, regularisationType::viscosityCap);
     if (regularisation_ == regularisationType::minStrainRate && gammaDotMin_.value() <= 0)
     {
         FatalIOErrorInFunction(dict)
@@ -74,6 +103,7 @@ void Foam::viscosityModels::muIViscosity::evaluate
 (
     const scalarField& gammaDot,
     const scalarField& p,
+    const scalarField& alpha,
     scalarField& nu,
     scalarField& I,
     scalarField& mu,
@@ -114,7 +144,8 @@ void Foam::viscosityModels::muIViscosity::evaluate
             nui = nuMax;
             active = true;
         }
-        nu[i] = nui;
+        // The mixture weighs this viscosity by alpha: undone for a granular interface.
+        nu[i] = interface_ == interfaceType::granular ? nui/max(alpha[i], alphaSmall_) : nui;
         I[i] = Ii;
         mu[i] = mui;
         regularised[i] = active ? 1 : 0;
@@ -141,11 +172,28 @@ void Foam::viscosityModels::muIViscosity::calcNu()
             pMin_
         );
     }
+    if (pressure_ == pressureType::granular && havePressure && U_.db().foundObject<volScalarField>("gh"))
+    {
+        tp = tp() - rhoAmbient_*U_.db().lookupObject<volScalarField>("gh");
+    }
     const volScalarField& p = tp();
+    tmp<volScalarField> talpha;
+    if (U_.db().foundObject<volScalarField>(alphaName_))
+    {
+        talpha = tmp<volScalarField>(U_.db().lookupObject<volScalarField>(alphaName_));
+    }
+    else
+    {
+        talpha = tmp<volScalarField>::New
+        (
+            IOobject("alphaOne", U_.time().timeName(), U_.db()), U_.mesh(), dimensionedScalar("one", dimless, 1.0)
+        );
+    }
+    const volScalarField& alpha = talpha();
 
     evaluate
     (
-        gammaDot.primitiveField(), p.primitiveField(),
+        gammaDot.primitiveField(), p.primitiveField(), alpha.primitiveField(),
         nu_.primitiveFieldRef(), I_.primitiveFieldRef(), mu_.primitiveFieldRef(),
         regularised_.primitiveFieldRef(), wellposedness_.primitiveFieldRef()
     );
@@ -153,7 +201,7 @@ void Foam::viscosityModels::muIViscosity::calcNu()
     {
         evaluate
         (
-            gammaDot.boundaryField()[patchi], p.boundaryField()[patchi],
+            gammaDot.boundaryField()[patchi], p.boundaryField()[patchi], alpha.boundaryField()[patchi],
             nu_.boundaryFieldRef()[patchi], I_.boundaryFieldRef()[patchi], mu_.boundaryFieldRef()[patchi],
             regularised_.boundaryFieldRef()[patchi], wellposedness_.boundaryFieldRef()[patchi]
         );
@@ -185,6 +233,11 @@ Foam::viscosityModels::muIViscosity::muIViscosity
     rho_("rho", dimDensity, Zero),
     pMin_("pMin", dimPressure, Zero),
     pName_("p"),
+    pressure_(pressureType::total),
+    rhoAmbient_("rhoAmbient", dimDensity, Zero),
+    interface_(interfaceType::mixture),
+    alphaSmall_(0.1),
+    alphaName_(),
     regularisation_(regularisationType::viscosityCap),
     nuMax_("nuMax", dimViscosity, Zero),
     gammaDotMin_("gammaDotMin", dimless/dimTime, Zero),

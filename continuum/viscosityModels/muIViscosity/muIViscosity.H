@@ -17,6 +17,13 @@ Description
         rho               1500;    // bulk density phi rhoP [kg/m3] (also read by the mixture)
         pMin              1;       // pressure floor [Pa]
         p                 p;       // name of the pressure field (total pressure, Pa)
+        pressure          granular; // total: p as it is | granular: p - rhoAmbient gh, the
+                                   // pressure less the ambient phase's hydrostatic part
+        rhoAmbient        1.2;     // [kg/m3], for pressure granular
+        interfaceViscosity granular; // mixture: the mixture's alpha-weighted viscosity |
+                                   // granular: cells with alpha >= alphaSmall carry the whole
+                                   // granular viscosity (nu = eta/(rho max(alpha, alphaSmall)))
+        alphaSmall        0.1;     // for interfaceViscosity granular
         regularisation    viscosityCap;   // viscosityCap | minStrainRate | none
         nuMax             1;       // [m2/s]: the cap (for "none", the unavoidable cap, reported)
         gammaDotMin       1e-3;    // [1/s], for minStrainRate
@@ -26,7 +33,10 @@ Description
     \endverbatim
 
     The pressure field is not registered when the model is constructed (interFoam creates p
-    after the mixture): until it is, the floor pMin is used. Written fields: I, muI,
+    after the mixture): until it is, the floor pMin is used. gh = g.(x - hRef) is the
+    solver's field: with hRef at the pressure reference point (where the ambient pressure is
+    pRefValue = 0), pressure granular is zero in the ambient at rest. The phase fraction is
+    alpha.<phase>, the phase being the name of this dictionary. Written fields: I, muI,
     muIRegularised (1 where the regularisation is active) and muIWellposedness, C(I) of
     Barker et al. (2015), negative where the equations are well-posed.
 
@@ -40,6 +50,7 @@ SourceFiles
 #include "viscosityModel.H"
 #include "dimensionedScalar.H"
 #include "volFields.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -53,6 +64,12 @@ class muIViscosity
 public:
 
     enum class regularisationType { viscosityCap, minStrainRate, none };
+    enum class pressureType { total, granular };
+    enum class interfaceType { mixture, granular };
+
+    static const Enum<regularisationType> regularisationTypeNames;
+    static const Enum<pressureType> pressureTypeNames;
+    static const Enum<interfaceType> interfaceTypeNames;
 
 private:
 
@@ -63,6 +80,11 @@ private:
         dimensionedScalar rho_;
         dimensionedScalar pMin_;
         word pName_;
+        pressureType pressure_;
+        dimensionedScalar rhoAmbient_;
+        interfaceType interface_;
+        scalar alphaSmall_;
+        word alphaName_;
         regularisationType regularisation_;
         dimensionedScalar nuMax_;
         dimensionedScalar gammaDotMin_;
@@ -83,6 +105,7 @@ private:
         (
             const scalarField& gammaDot,
             const scalarField& p,
+            const scalarField& alpha,
             scalarField& nu,
             scalarField& I,
             scalarField& mu,
