@@ -30,8 +30,11 @@
 
     if (pimple.consistent())
     {
-        phiHbyA += (rAtUf - rAUf)*fvc::snGrad(p_rgh)*mesh.magSf();
-        HbyA -= (rAU() - rAtU())*fvc::grad(p_rgh);
+        // The cell part through fvc::reconstruct, as the velocity correction below: with rAtU far
+        // above rAU, a mismatch between two discrete gradients would remain in the steady state.
+        const surfaceScalarField snGradp(fvc::snGrad(p_rgh)*mesh.magSf());
+        phiHbyA += (rAtUf - rAUf)*snGradp;
+        HbyA -= (rAU() - rAtU())*fvc::reconstruct(snGradp);
     }
 
     if (p_rgh.needReference())
