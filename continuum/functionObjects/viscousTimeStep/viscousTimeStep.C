@@ -25,10 +25,11 @@ Foam::functionObjects::viscousTimeStep::viscousTimeStep
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    nuName_("nu1"),
-    maxViscousNumber_(2),
+    nuName_("nu"),
+    maxViscousNumber_(0),
     limitedSteps_(0),
     smallestDeltaT_(GREAT),
+    largestViscousNumber_(0),
     adjusting_(false)
 {
     read(dict);
@@ -38,11 +39,12 @@ Foam::functionObjects::viscousTimeStep::viscousTimeStep
 bool Foam::functionObjects::viscousTimeStep::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
-    nuName_ = dict.lookupOrDefault<word>("nu", "nu1");
-    maxViscousNumber_ = dict.lookupOrDefault<scalar>("maxViscousNumber", 2);
-    if (maxViscousNumber_ <= 0)
+    nuName_ = dict.lookupOrDefault<word>("nu", "nu");
+    maxViscousNumber_ = dict.lookupOrDefault<scalar>("maxViscousNumber", 0);
+    if (maxViscousNumber_ < 0)
     {
-        FatalIOErrorInFunction(dict) << "maxViscousNumber must be > 0" << exit(FatalIOError);
+        FatalIOErrorInFunction(dict)
+            << "maxViscousNumber " << maxViscousNumber_ << " must be >= 0 (0: no limit)" << exit(FatalIOError);
     }
     return true;
 }
@@ -70,7 +72,7 @@ bool Foam::functionObjects::viscousTimeStep::adjustTimeStep()
         return true;
     }
     const scalar limit = maxViscousNumber_/rate;
-    if (time_.deltaTValue() > limit && !adjusting_)
+    if (maxViscousNumber_ > 0 && time_.deltaTValue() > limit && !adjusting_)
     {
         // Adjusted, so that writes still land on their times; that adjustment calls the
         // function objects again, which must not recurse.
@@ -80,6 +82,7 @@ bool Foam::functionObjects::viscousTimeStep::adjustTimeStep()
         ++limitedSteps_;
     }
     smallestDeltaT_ = min(smallestDeltaT_, time_.deltaTValue());
+    largestViscousNumber_ = max(largestViscousNumber_, rate*time_.deltaTValue());
     return true;
 }
 
@@ -92,8 +95,12 @@ bool Foam::functionObjects::viscousTimeStep::execute()
 
 bool Foam::functionObjects::viscousTimeStep::write()
 {
-    Info<< type() << ": " << limitedSteps_ << " steps limited to dnu dt/dx^2 <= " << maxViscousNumber_
-        << ", smallest dt " << smallestDeltaT_ << " s" << endl;
+    Info<< type() << ": largest viscous number dnu dt/dx^2 so far " << largestViscousNumber_;
+    if (maxViscousNumber_ > 0)
+    {
+        Info<< ", " << limitedSteps_ << " steps limited to " << maxViscousNumber_;
+    }
+    Info<< ", smallest dt " << smallestDeltaT_ << " s" << endl;
     return true;
 }
 

@@ -5,20 +5,25 @@ Class
     Foam::functionObjects::viscousTimeStep
 
 Description
-    Limits the time step by a viscous number: dt <= maxViscousNumber / max_f(|dnu_f| delta_f^2),
-    dnu_f the jump of the viscosity across face f and delta_f its inverse cell-centre distance.
-    interFoam treats the transpose part of the viscous stress, div(nu dev2(T(grad U))),
-    explicitly, and the mu(I) viscosity is lagged. For an incompressible flow that part is
-    grad(nu).(grad U)^T: only where nu varies, between the capped bed and the flowing layer, and
-    there it makes the drum oscillate once dnu dt/dx^2 exceeds a few (measured in
-    docs/continuum.md), whatever the law. Reports the limit at each write.
+    The viscous number of the time step, dt max_f(|dnu_f| delta_f^2), dnu_f the jump of the
+    viscosity across face f and delta_f its inverse cell-centre distance: reported at each write
+    (its largest value so far), and with maxViscousNumber > 0 kept below that by limiting dt.
+    interFoam's drum oscillates once this number exceeds a few (docs/continuum.md), so interFoam
+    needs the limit (2); granularInterFoam runs at numbers of 1e4 and more without it.
 
+Usage
+    \table
+        Property         | Description                              | Required | Default
+        nu               | kinematic viscosity field (the mixture's) | no  | nu
+        maxViscousNumber | limit of the viscous number; 0: none     | no       | 0
+    \endtable
+
+    Example:
     \verbatim
     viscousTimeStep
     {
         type              viscousTimeStep;
         libs              ("libdrumFunctionObjects.so");
-        nu                nu1;    // the granular phase's kinematic viscosity field
         maxViscousNumber  2;
     }
     \endverbatim
@@ -46,6 +51,7 @@ class viscousTimeStep
     scalar maxViscousNumber_;
     label limitedSteps_;
     scalar smallestDeltaT_;
+    scalar largestViscousNumber_;
     bool adjusting_;
 
 public:
