@@ -50,11 +50,12 @@ set_target_properties(muI_tests PROPERTIES CXX_STANDARD 11 CXX_STANDARD_REQUIRED
 gtest_discover_tests(muI_tests DISCOVERY_TIMEOUT 60)
 
 # The OpenFOAM side (needs scripts/openfoam-toolchain and continuum/Allwmake, which ./Alltest runs):
-# the rebuilt solver keeps air at rest on the O-grid, mu(I) reaches the Bagnold profile on an
-# incline, a Newtonian drum spins up to solid-body rotation.
+# the rebuilt solvers keep air at rest on the O-grid, mu(I) reaches the Bagnold profile on an
+# incline, a Newtonian drum spins up to solid-body rotation, and granularInterFoam keeps a bed far
+# more viscous than rho dx^2/dt smooth at the Courant time step where interFoam's form does not.
 option(RHEODRUM_OPENFOAM_TESTS "Run the OpenFOAM verification cases" ON)
 if(RHEODRUM_OPENFOAM_TESTS)
-  foreach(case air-at-rest inclined-plane spin-up)
+  foreach(case air-at-rest inclined-plane spin-up viscous-bed)
     add_test(NAME continuum.${case} COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/${case}/Allrun)
     set_tests_properties(continuum.${case} PROPERTIES TIMEOUT 900)
   endforeach()

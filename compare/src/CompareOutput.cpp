@@ -175,4 +175,29 @@ string compare_summary(const Comparison& c) {
   return o.str();
 }
 
+void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const ContinuumCells& c,
+                          const string& path) {
+  const std::size_t ny = g.ny(), nx = g.nx();
+  {
+    Hdf5File f = Hdf5File::create(path + ".tmp");
+    f.attribute("/", "format", string("rheodrum-drum-fields"));
+    f.attribute("/", "case", c.case_dir);
+    f.attribute("/", "law", c.law);
+    f.attribute("/", "wall_speed", c.omega * c.drum_radius);
+    f.attribute("/", "time_first", c.times.front());
+    f.attribute("/", "time_last", c.times.back());
+    f.attribute("/", "angle_deg", m.angle_deg);
+    f.attribute("/", "surface_velocity", m.surface_velocity);
+    f.attribute("/", "layer_thickness", m.layer_thickness);
+    f.create_group("grid");
+    f.write("grid/x_edges", g.x_edges, g.x_edges.size(), 1);
+    f.write("grid/y_edges", g.y_edges, g.y_edges.size(), 1);
+    f.write("U", s.U, {ny, nx, 3});
+    const std::pair<string, const std::vector<double>*> fields[] = {
+        {"alpha", &s.alpha}, {"p", &s.p}, {"I", &s.I}, {"regularised", &s.regularised}, {"C", &s.C}};
+    for (const auto& [name, v] : fields) f.write(name, *v, {ny, nx});
+  }
+  commit_file(path + ".tmp", path);
+}
+
 }  // namespace rheodrum

@@ -3,12 +3,18 @@
 // table of both flows, for the figures and for anyone's own analysis).
 #include <string>
 
+#include "BinSampling.hpp"
 #include "Comparison.hpp"
+#include "DrumMetrics.hpp"
 
 namespace rheodrum {
 
 std::string metrics_json(const Comparison& c, const std::string& dem_h5);
 void write_compare_h5(const Comparison& c, const std::string& path);  // write, then rename
 std::string compare_summary(const Comparison& c);                     // the lines printed
+// `compare drum CASE --fields F`: one continuum drum on bins (alpha, U, p, I, regularised, and the
+// drum-scale measures as attributes), to compare mesh levels or settings bin by bin.
+void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const ContinuumCells& c,
+                          const std::string& path);
 
 }  // namespace rheodrum

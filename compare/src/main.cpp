@@ -65,7 +65,7 @@ ContinuumCells export_case(const std::string& dir, const std::string& cells_h5, 
 
 // `compare drum CASE`: the drum-scale measures of one continuum case on its own, on bins of the
 // homogeniser's rule — the same code that measures the DEM in a comparison.
-int continuum_drum(const std::string& dir, int times, double bin_d) {
+int continuum_drum(const std::string& dir, int times, double bin_d, const std::string& fields_h5) {
   const std::string tmp = (std::filesystem::temp_directory_path() / ("rheodrum-cells-" + std::to_string(getpid()) + ".h5")).string();
   ContinuumCells c;
   try {
@@ -85,6 +85,7 @@ int continuum_drum(const std::string& dir, int times, double bin_d) {
   for (std::size_t k = 0; k < c.n; ++k)
     if (c.alpha[k] >= 0.5) fastest = std::max(fastest, std::hypot(c.alpha_U[3 * k], c.alpha_U[3 * k + 1]) / c.alpha[k]);
   const double vw = c.omega * c.drum_radius;
+  if (!fields_h5.empty()) write_drum_fields_h5(g, s, m, c, fields_h5);
   std::printf("%s (t = %g s): angle of repose %.1f deg, surface velocity %.4f m/s down-slope (%.2f x the wall speed), "
               "flowing layer %.1f mm, equilibrium surface %.1f mm deep; fastest granular cell %.2f x the wall speed\n",
               dir.c_str(), c.times.back(), m.angle_deg, m.surface_velocity, m.surface_velocity / vw,
@@ -148,10 +149,12 @@ int main(int argc, char** argv) {
   std::string drum_case;
   int drum_times = 1;
   double drum_bin = 2.5;
+  std::string drum_fields;
   CLI::App* drumc = app.add_subcommand("drum", "Drum-scale measures of one continuum case (angle, surface velocity, layer)");
   drumc->add_option("case", drum_case, "OpenFOAM drum case directory")->required();
   drumc->add_option("--times", drum_times, "Average over the last N write times")->check(CLI::PositiveNumber)->capture_default_str();
   drumc->add_option("--bin", drum_bin, "Bin size in bead diameters")->check(CLI::Range(0.5, 20.0))->capture_default_str();
+  drumc->add_option("--fields", drum_fields, "Also write the fields on the bins (alpha, U, I, regularised) to this HDF5 file");
   // Only the first argument names a subcommand: a case directory called fit or drum is a case.
   const std::string first = argc > 1 ? argv[1] : "";
   if (first != "fit" && first != "drum") {
@@ -162,7 +165,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (drumc && drumc->parsed()) {
     try {
-      return continuum_drum(drum_case, drum_times, drum_bin);
+      return continuum_drum(drum_case, drum_times, drum_bin, drum_fields);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "compare: error: %s\n", e.what());
       return 1;

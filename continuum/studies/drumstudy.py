@@ -68,3 +68,51 @@ def run_one(job):
     return job
 
 
+
+
+def bin_fields(work, times=4, name="fields.h5"):
+    """The run's last `times` writes averaged on the homogeniser's 2.5 d bins (compare drum --fields):
+    a dict of arrays (alpha, U, I, regularised, x, y) and the drum-scale measures."""
+    import h5py
+    import numpy as np
+    path = os.path.join(work, name)
+    subprocess.run([os.path.join(ROOT, "build/compare/compare"), "drum", work, "--times", str(times), "--fields", path],
+                   check=True, capture_output=True)
+    with h5py.File(path, "r") as f:
+        out = {k: f[k][:] for k in ("alpha", "U", "I", "regularised")}
+        out.update({k: float(v) for k, v in f.attrs.items() if k not in ("format", "case", "law")})
+        xe, ye = f["grid/x_edges"][:].ravel(), f["grid/y_edges"][:].ravel()
+    out["x"], out["y"] = np.meshgrid(0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1]))
+    return out
+
+
+def drum_omega(work):
+    """The case's angular speed [rad/s], from constant/drumDerived."""
+    text = open(os.path.join(work, "constant/drumDerived"), encoding="utf-8").read()
+    return float(re.search(r"^omega\s+([^;]+);", text, flags=re.M).group(1))
+
+
+def zones(fields, omega, rigid_tol=0.1):
+    """Bins of the bed (alpha >= 0.9) by what they do: rigid (drum-frame speed < rigid_tol ΩR, as
+    compare's equilibrium surface), flowing (moving down the slope, against the drum, in the lab
+    frame) and creeping (the rest: below the layer, slipping back relative to the drum)."""
+    import numpy as np
+    x, y, U = fields["x"], fields["y"], fields["U"]
+    bed = fields["alpha"] >= 0.9
+    wall = np.hypot(x, y).max() * omega
+    drum = np.stack([-omega * y, omega * x], axis=-1)
+    slip = np.linalg.norm(U[..., :2] - drum, axis=-1) / max(wall, 1e-30)
+    # Down the slope is against the drum's motion at the surface: u . (Ω × x) < 0 there.
+    against = (U[..., 0] * drum[..., 0] + U[..., 1] * drum[..., 1]) < 0
+    rigid = bed & (slip < rigid_tol)
+    flowing = bed & against & ~rigid
+    return {"rigid": rigid, "flowing": flowing, "creeping": bed & ~rigid & ~flowing}
+
+
+def l2_difference(a, b):
+    """rms difference of the mean velocity between two runs on the same bins, over the bins that
+    are bed (alpha >= 0.9) in both, relative to the wall speed."""
+    import numpy as np
+    both = (a["alpha"] >= 0.9) & (b["alpha"] >= 0.9)
+    d2 = ((a["U"][..., :2] - b["U"][..., :2]) ** 2).sum(-1)
+    return float(np.sqrt(d2[both].mean()) / a["wall_speed"]) if both.any() else None
