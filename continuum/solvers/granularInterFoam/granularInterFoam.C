@@ -1,20 +1,23 @@
 /*---------------------------------------------------------------------------*\
-    rheodrum: granularInterFoam, interFoam v1912 with a stabilised viscous stress
+    rheodrum: granularInterFoam, interFoam v1912 with the consistent pressure correction
 
 Application
     granularInterFoam
 
 Description
-    interFoam (two incompressible, isothermal immiscible fluids, VoF) for a granular phase
-    whose viscosity jumps by orders of magnitude, such as a mu(I) bed under air. It is
-    interFoam v1912 (this file is its interFoam.C; every other include is interFoam's own)
-    but for the momentum equation, UEqn.H: the explicit transpose part of the viscous stress
-    is stabilised by both-sides diffusion, so that the time step is set by the Courant number
-    and not by the viscosity jump.
+    interFoam (two incompressible, isothermal immiscible fluids, VoF) for a phase far more
+    viscous than rho dx^2/dt, such as a mu(I) bed under air. It is interFoam v1912 (this file
+    is its interFoam.C; every other include but pEqn.H is interFoam's own) with the consistent
+    (PISO-C, as pimpleFoam's) pressure correction: interFoam corrects the velocity by
+    (1/A) grad(p_rgh), and in such a bed 1/A ~ dx^2/nu moves a cell without its neighbours, so
+    that the pressure correctors sweep the viscous coupling like Jacobi iterations and leave the
+    bed's pressure level, and with it a pressure-dependent viscosity, swinging from step to step
+    unless dt is limited by the viscosity. 1/(A - H1) ~ dt/rho moves the bed together; the
+    time step is then the Courant number's (docs/continuum.md).
 
     Entry in system/fvSolution, PIMPLE dictionary:
     \verbatim
-        bothSidesDiffusion  1;  // >= 0; 0 is interFoam's momentum equation
+        consistent  yes;    // no: interFoam's correction
     \endverbatim
 
     Copyright (C) 2011-2017 OpenFOAM Foundation (interFoam), GPL v3 or later.
@@ -39,7 +42,7 @@ int main(int argc, char *argv[])
 {
     argList::addNote
     (
-        "interFoam with the viscous stress stabilised by both-sides diffusion:"
+        "interFoam with the consistent (PISO-C) pressure correction:"
         " two incompressible, isothermal immiscible fluids"
         " using VOF phase-fraction based interface capturing.\n"
         "With optional mesh motion and mesh topology changes including"
