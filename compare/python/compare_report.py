@@ -80,8 +80,11 @@ def wellposedness_maps(f, cases, R, xe, ye, out):
             xc, yc = 0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1])
             if np.nanmax(ill, initial=0) > 0:
                 ax.contour(xc, yc, np.nan_to_num(ill), levels=[0.5], colors="k", linewidths=1.2)
+            reg = g["posedness_dem" if col == 0 else "posedness_continuum"][:] == 2
+            if reg.any():
+                ax.contourf(xc, yc, reg.astype(float), levels=[0.5, 1.5], colors="none", hatches=["////"])
             drum_axes(ax, R)
-            ax.set_title(title + " (ill-posed outlined)", fontsize=8)
+            ax.set_title(title + " (ill-posed outlined, regularised hatched)", fontsize=8)
             fig.colorbar(m, ax=ax, shrink=0.8)
         ax = axes[row, 2]
         r = np.where(region >= 0, region, np.nan).astype(float)
@@ -100,15 +103,17 @@ def error_against_I(f, cases, metrics, out):
     I = f["dem/I"][:]
     for k, name in enumerate(cases):
         g = f[f"cases/{name}"]
-        e, C = g["error"][:], g["C_dem"][:]
+        e, C, reg = g["error"][:], g["C_dem"][:], g["posedness_dem"][:] == 2
         ok = np.isfinite(e) & (I > 0)
         ax = axes[0, k]
         lim = np.nanmax(np.abs(C[ok])) if ok.any() else 1
-        s = ax.scatter(I[ok], e[ok], c=C[ok], cmap="RdBu_r", norm=TwoSlopeNorm(0, -lim, lim), s=14, edgecolors="k",
-                       linewidths=0.3)
+        s = ax.scatter(I[ok & ~reg], e[ok & ~reg], c=C[ok & ~reg], cmap="RdBu_r", norm=TwoSlopeNorm(0, -lim, lim), s=14,
+                       edgecolors="k", linewidths=0.3)
+        if (ok & reg).any():
+            ax.scatter(I[ok & reg], e[ok & reg], marker="x", color="0.5", s=14, lw=0.8, label="regularised (not in the fit)")
         cp = metrics["cases"][k]["error_rise_below_I"]
         med = cp["binned_medians"]
-        ax.plot([m["I_median"] for m in med], [m["error_median"] for m in med], "k-o", ms=3, label="binned median")
+        ax.plot([m["I_median"] for m in med], [m["error_median"] for m in med], "k-o", ms=3, label="binned median (unregularised)")
         if cp["I_star"]:
             ax.axvline(cp["I_star"], color="k", ls="--", label=f"I* = {cp['I_star']:.3g}")
             if cp["I_star_16"]:
@@ -164,14 +169,15 @@ def write_html(metrics, out):
     drum = [drum_row(f"DEM {dem['run']}", dem["drum"])] + [drum_row(c["name"], c["drum"]) for c in metrics["cases"]]
     err, ill = [], []
     for c in metrics["cases"]:
-        ve, wp = c["velocity_error"], c["velocity_error_by_wellposedness"]["on_dem_I"]
+        ve, split = c["velocity_error"], c["velocity_error_by_wellposedness"]
         cp = c["error_rise_below_I"]
         rise = (f"{fmt(cp['I_star'])} [{fmt(cp['I_star_16'])}, {fmt(cp['I_star_84'])}]" if cp["I_star"]
                 else f"none ({fmt(100 * (cp['resamples_with_a_rise'] or 0), '.0f')} % of resamples show one)")
         err.append([html.escape(c["name"]), html.escape(c["law"]), html.escape(c["regularisation"])]
                    + [f"{fmt(ve[r]['median'])} / {fmt(ve[r]['rms'])} ({ve[r]['n']})" for r in ("bed", "flowing", "rising", "creeping")]
-                   + [f"{fmt(wp['wellposed']['median'])} ({wp['wellposed']['n']})", f"{fmt(wp['illposed']['median'])} ({wp['illposed']['n']})", rise,
-                      fmt(c["drum_frame_speed_ratio"]["creeping"]["median"], ".2f")])
+                   + [" / ".join(f"{fmt(split[on][k]['median'])} ({split[on][k]['n']})"
+                                 for k in ("wellposed", "illposed_unregularised", "regularised")) for on in ("on_dem_I", "on_continuum_I")]
+                   + [rise, fmt(c["drum_frame_speed_ratio"]["creeping"]["median"], ".2f")])
         for law, fr in c["illposed_fraction"].items():
             ill.append([html.escape(c["name"]), html.escape(law), fmt(fr["dem_bed"] and 100 * fr["dem_bed"], ".1f"),
                         fmt(fr["continuum_bed_unregularised"] and 100 * fr["continuum_bed_unregularised"], ".1f")])
@@ -186,10 +192,13 @@ Velocity errors are |U − v| normalised by the wall speed ΩR = {vw:.3f} m/s. R
 {table(drum, ["flow", "angle of repose [°]", "surface velocity / ΩR", "flowing layer [mm]", "equilibrium surface depth [mm]"])}
 <img src="centre_line_profiles.png">
 <h2>Velocity error</h2>
-<p>median / rms of |U − v| / ΩR (number of bins); split by the sign of C(I) of the case's law on the DEM's I; the I below
-which the error rises (hinge fit, 16–84 % bootstrap interval); the continuum's speed relative to the drum over the DEM's
-(median over the creeping zone's bins): does it creep as fast as the DEM?</p>
-{table(err, ["case", "law", "regularisation", "bed", "flowing", "rising", "creeping", "well-posed", "ill-posed", "error rises below I", "creep rate / DEM's"])}
+<p>median / rms of |U − v| / ΩR (number of bins); then the median in three classes, on the DEM's I and on the continuum's:
+well-posed (C(I) of the case's law ≤ 0) / ill-posed and unregularised (C &gt; 0) / regularised (the bin holds capped or
+minimum-strain-rate material: Newtonian there, hence neither); the I below which the error rises (hinge fit over the
+unregularised bins, 16–84 % bootstrap interval); the continuum's speed relative to the drum over the DEM's (median over
+the creeping zone's bins): does it creep as fast as the DEM?</p>
+{table(err, ["case", "law", "regularisation", "bed", "flowing", "rising", "creeping", "on the DEM's I: well / ill / regularised",
+             "on the continuum's I: well / ill / regularised", "error rises below I", "creep rate / DEM's"])}
 <img src="velocity_maps.png">
 <img src="error_vs_I.png">
 <h2>Where the equations are ill-posed</h2>

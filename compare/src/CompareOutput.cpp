@@ -91,10 +91,15 @@ string metrics_json(const Comparison& c, const string& dem_h5) {
     first = true;
     for (const auto& [name, s] : k.drum_frame_ratio_by_region)
       o << (first ? "" : ", ") << json_string(name) << ": " << stats_json(s), first = false;
-    o << "},\n     \"velocity_error_by_wellposedness\": {\"on_dem_I\": {\"wellposed\": " << stats_json(k.wellposed)
-      << ", \"illposed\": " << stats_json(k.illposed) << "}, \"on_continuum_I\": {\"wellposed\": "
-      << stats_json(k.wellposed_continuum) << ", \"illposed\": " << stats_json(k.illposed_continuum) << "}},\n"
-      << "     \"error_rise_below_I\": " << change_point_json(k.change_point, k.medians)
+    o << "},\n     \"velocity_error_by_wellposedness\": {";
+    for (const auto& [on, split] : {std::pair<const char*, const PosednessSplit*>{"on_dem_I", &k.on_dem_I},
+                                    {"on_continuum_I", &k.on_continuum_I}}) {
+      o << (split == &k.on_dem_I ? "" : ", ") << json_string(on) << ": {";
+      for (int p : {kWellposed, kIllposedUnregularised, kRegularised})
+        o << (p == kWellposed ? "" : ", ") << json_string(posedness_name(p)) << ": " << stats_json((*split)[p]);
+      o << "}";
+    }
+    o << "},\n     \"error_rise_below_I\": " << change_point_json(k.change_point, k.medians)
       << ",\n     \"illposed_fraction\": {";
     for (std::size_t l = 0; l < k.laws.size(); ++l)
       o << (l ? ", " : "") << json_string(k.laws[l].law) << ": {\"dem_bed\": " << json_number(k.laws[l].dem_fraction)
@@ -146,6 +151,11 @@ void write_compare_h5(const Comparison& c, const string& path) {
       for (const auto& [name, v] : fields) f.write(g + "/" + name, *v, {ny, nx});
       std::vector<double> cmp(k.compared.begin(), k.compared.end());
       f.write(g + "/compared", cmp, {ny, nx});
+      for (const auto& [name, cls] : {std::pair<string, const std::vector<int>*>{"posedness_dem", &k.posedness_dem},
+                                      {"posedness_continuum", &k.posedness_continuum}}) {
+        f.write(g + "/" + name, std::vector<double>(cls->begin(), cls->end()), {ny, nx});
+        f.attribute(g + "/" + name, "values", string("-1 unclassified, 0 well-posed, 1 ill-posed and unregularised, 2 regularised"));
+      }
       write_profile(f, g, k.metrics);
     }
   }
@@ -156,22 +166,23 @@ string compare_summary(const Comparison& c) {
   std::ostringstream o;
   char line[512];
   const DrumMetrics& m = c.dem_metrics;
-  std::snprintf(line, sizeof line, "%-22s %-14s %8s %9s %9s %9s %9s %9s %9s\n", "flow", "regularisation", "angle",
-                "u_surf/ΩR", "layer/mm", "err bed", "err well", "err ill", "I*");
+  std::snprintf(line, sizeof line, "%-22s %-14s %8s %9s %9s %9s %9s %9s %9s %9s\n", "flow", "regularisation", "angle",
+                "u_surf/ΩR", "layer/mm", "err bed", "err well", "err ill", "err reg", "I*");
   o << line;
   const double vw = c.dem.wall_speed();
   std::snprintf(line, sizeof line, "%-22s %-14s %7.1f° %9.2f %9.1f\n", ("DEM " + c.dem.name).c_str(), "", m.angle_deg,
                 m.surface_velocity / vw, 1e3 * m.layer_thickness);
   o << line;
   for (const CaseComparison& k : c.cases) {
-    std::snprintf(line, sizeof line, "%-22s %-14s %7.1f° %9.2f %9.1f %9.3f %9.3f %9.3f %9.3g\n", k.name.c_str(),
+    std::snprintf(line, sizeof line, "%-22s %-14s %7.1f° %9.2f %9.1f %9.3f %9.3f %9.3f %9.3f %9.3g\n", k.name.c_str(),
                   k.regularisation.c_str(), k.metrics.angle_deg, k.metrics.surface_velocity / vw,
-                  1e3 * k.metrics.layer_thickness, k.by_region.at("bed").median, k.wellposed.median, k.illposed.median,
-                  k.change_point.I_star);
+                  1e3 * k.metrics.layer_thickness, k.by_region.at("bed").median, k.on_dem_I.wellposed.median,
+                  k.on_dem_I.illposed_unregularised.median, k.on_dem_I.regularised.median, k.change_point.I_star);
     o << line;
   }
-  o << "(errors: median |U - v| / ΩR over the bins compared; well/ill: C(I_DEM) of the case's law < 0 / > 0;\n"
-       " I*: below it the error rises, hinge fit)\n";
+  o << "(errors: median |U - v| / ΩR over the bins compared; well/ill: C(I_DEM) of the case's law <= 0 / > 0 where\n"
+       " the continuum is unregularised, reg: bins with regularised material; I*: below it the error rises, hinge fit\n"
+       " over the unregularised bins)\n";
   return o.str();
 }
 

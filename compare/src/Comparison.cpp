@@ -16,6 +16,32 @@ const char* region_name(int r) {
   }
 }
 
+const char* posedness_name(int p) {
+  switch (p) {
+    case kWellposed: return "wellposed";
+    case kIllposedUnregularised: return "illposed_unregularised";
+    case kRegularised: return "regularised";
+    default: return "unclassified";
+  }
+}
+
+bool bin_regularised(double regularised_fraction) { return regularised_fraction > 0; }
+
+int posedness(double C, double regularised_fraction) {
+  if (bin_regularised(regularised_fraction)) return kRegularised;
+  if (!std::isfinite(C)) return kUnclassified;
+  return C > 0 ? kIllposedUnregularised : kWellposed;
+}
+
+const ErrorStats& PosednessSplit::operator[](int p) const {
+  switch (p) {
+    case kWellposed: return wellposed;
+    case kIllposedUnregularised: return illposed_unregularised;
+    case kRegularised: return regularised;
+    default: throw std::out_of_range("PosednessSplit: not a class");
+  }
+}
+
 ErrorStats error_stats(const std::vector<double>& e) {
   std::vector<double> v;
   for (double x : e)
@@ -79,11 +105,14 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
   k.compared.assign(nb, 0);
   for (auto* v : {&k.du, &k.dv, &k.error, &k.speed_error, &k.C_dem, &k.C_continuum, &k.drum_frame_ratio})
     v->assign(nb, NAN);
+  k.posedness_dem.assign(nb, kUnclassified), k.posedness_continuum.assign(nb, kUnclassified);
   for (std::size_t b = 0; b < nb; ++b) {
     const bool dem_bed = d.valid[b] == 1, foam_bed = k.bins.alpha[b] >= c.options.bed_alpha;
     if (dem_bed && !foam_bed) ++k.dem_bed_without_continuum;
     if (dem_bed && d.I[b] > 0) k.C_dem[b] = law.wellposedness(d.I[b]);
     if (foam_bed && k.bins.I[b] > 0) k.C_continuum[b] = law.wellposedness(k.bins.I[b]);
+    if (dem_bed) k.posedness_dem[b] = posedness(k.C_dem[b], foam_bed ? k.bins.regularised[b] : 0.0);
+    if (foam_bed) k.posedness_continuum[b] = posedness(k.C_continuum[b], k.bins.regularised[b]);
     if (!(dem_bed && foam_bed)) continue;
     k.compared[b] = 1;
     const double* v = &d.v[3 * b];
@@ -104,14 +133,18 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     k.by_region[region_name(r)] = error_stats(select(k.error, in));
     k.drum_frame_ratio_by_region[region_name(r)] = error_stats(select(k.drum_frame_ratio, in));
   }
-  auto split = [&](const std::vector<double>& C, bool ill) {
-    std::vector<int> in(nb);
-    for (std::size_t b = 0; b < nb; ++b) in[b] = k.compared[b] && std::isfinite(C[b]) && ((C[b] > 0) == ill);
-    return error_stats(select(k.error, in));
+  auto split = [&](const std::vector<int>& cls) {
+    auto of = [&](int p) {
+      std::vector<int> in(nb);
+      for (std::size_t b = 0; b < nb; ++b) in[b] = k.compared[b] && cls[b] == p;
+      return error_stats(select(k.error, in));
+    };
+    return PosednessSplit{of(kWellposed), of(kIllposedUnregularised), of(kRegularised)};
   };
-  k.wellposed = split(k.C_dem, false), k.illposed = split(k.C_dem, true);
-  k.wellposed_continuum = split(k.C_continuum, false), k.illposed_continuum = split(k.C_continuum, true);
-  const std::vector<double> I_cmp = select(d.I, k.compared), e_cmp = select(k.error, k.compared);
+  k.on_dem_I = split(k.posedness_dem), k.on_continuum_I = split(k.posedness_continuum);
+  std::vector<int> unregularised(nb);
+  for (std::size_t b = 0; b < nb; ++b) unregularised[b] = k.compared[b] && !bin_regularised(k.bins.regularised[b]);
+  const std::vector<double> I_cmp = select(d.I, unregularised), e_cmp = select(k.error, unregularised);
   k.change_point = hinge_change_point(I_cmp, e_cmp);
   k.medians = binned_medians(I_cmp, e_cmp);
   BinnedFlow flow{&d.grid, k.bins.alpha, k.bins.U, d.omega, d.drum_radius};
@@ -123,7 +156,7 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     for (std::size_t b = 0; b < nb; ++b) {
       if (d.valid[b] == 1 && d.I[b] > 0) ++dem_n, dem_ill += l.wellposedness(d.I[b]) > 0;
       if (k.bins.alpha[b] >= c.options.bed_alpha && k.bins.I[b] > 0)
-        ++foam_n, foam_ill += l.wellposedness(k.bins.I[b]) > 0 && k.bins.regularised[b] < 0.5;
+        ++foam_n, foam_ill += posedness(l.wellposedness(k.bins.I[b]), k.bins.regularised[b]) == kIllposedUnregularised;
     }
     if (dem_n) li.dem_fraction = static_cast<double>(dem_ill) / static_cast<double>(dem_n);
     if (foam_n) li.continuum_fraction = static_cast<double>(foam_ill) / static_cast<double>(foam_n);

@@ -33,6 +33,20 @@ struct ErrorStats {
 };
 ErrorStats error_stats(const std::vector<double>& e);
 
+// What the μ(I) equations are in a bin, on a given I: well-posed (C(I) ≤ 0), ill-posed and
+// unregularised (C(I) > 0, no regularised material in the bin), or regularised (some of the bin's
+// continuum material has the cap or the minimum strain rate active: Newtonian there, so neither
+// of the others). The regularisation is the continuum's, so the class on the DEM's I is too.
+enum Posedness : int { kUnclassified = -1, kWellposed = 0, kIllposedUnregularised = 1, kRegularised = 2 };
+const char* posedness_name(int p);
+bool bin_regularised(double regularised_fraction);  // any regularised material in the bin
+int posedness(double C, double regularised_fraction);
+
+struct PosednessSplit {
+  ErrorStats wellposed, illposed_unregularised, regularised;
+  const ErrorStats& operator[](int p) const;
+};
+
 struct LawIllposedness {
   std::string law;
   double dem_fraction = NAN;        // of the DEM bed (valid bins) with C(I_DEM) > 0
@@ -48,16 +62,16 @@ struct CaseComparison {
   std::vector<int> compared;
   std::vector<double> du, dv, error, speed_error;  // (U − v)/ΩR components, |U − v|/ΩR, (|U| − |v|)/ΩR
   std::vector<double> C_dem, C_continuum;          // the case's law on the DEM's and the continuum's I
+  std::vector<int> posedness_dem, posedness_continuum;  // Posedness on each I (bed bins of each side)
   std::size_t dem_bed_without_continuum = 0;       // DEM bed bins where the continuum has no bed
   std::map<std::string, ErrorStats> by_region;     // bed, flowing, rising, creeping
   // |U − Ω e_z × r| / |v − Ω e_z × r| where the DEM moves against the drum (> 0.01 ΩR): does the
   // continuum creep (and flow) as fast as the DEM, relative to the drum? Per region.
   std::vector<double> drum_frame_ratio;
   std::map<std::string, ErrorStats> drum_frame_ratio_by_region;
-  ErrorStats wellposed, illposed;                  // split by C of the law on the DEM's I
-  ErrorStats wellposed_continuum, illposed_continuum;
-  ChangePoint change_point;                        // error against the DEM's I
-  std::vector<BinnedMedian> medians;
+  PosednessSplit on_dem_I, on_continuum_I;         // the error split by Posedness on each I
+  ChangePoint change_point;                        // error against the DEM's I, unregularised bins
+  std::vector<BinnedMedian> medians;               // the same bins
   DrumMetrics metrics;
   std::vector<LawIllposedness> laws;
 };

@@ -204,3 +204,46 @@ TEST(Compare, ChangePointOfAHingeIsFound) {
   EXPECT_TRUE(std::isnan(none.I_star));  // no rise in a flat error
   EXPECT_LT(none.rise_fraction, 0.2);
 }
+
+TEST(Compare, PosednessHasThreeClasses) {
+  EXPECT_EQ(posedness(-0.1, 0.0), kWellposed);
+  EXPECT_EQ(posedness(0.1, 0.0), kIllposedUnregularised);
+  EXPECT_EQ(posedness(0.1, 1e-9), kRegularised);  // any regularised material: Newtonian there
+  EXPECT_EQ(posedness(-0.1, 0.3), kRegularised);
+  EXPECT_EQ(posedness(NAN, 0.0), kUnclassified);
+}
+
+// The bottom of the synthetic bed (I → 1e-4) is ill-posed for Jop's law. Regularise half of those
+// bins (some only in part) and give them a large error: they must leave the ill-posed class on
+// both I's, its statistics and the change-point fit, and make up the regularised class.
+TEST(Compare, ARegularisedBinIsNeverCountedAsIllposed) {
+  const DemRun d = synthetic_dem();
+  ContinuumCells cells = continuum_from(d);
+  const CaseComparison clean = compare_runs(d, {cells}).cases.at(0);
+  ASSERT_GT(clean.on_dem_I.illposed_unregularised.n, 10u);
+  std::size_t marked = 0, ill = 0;
+  for (std::size_t b = 0; b < d.grid.size(); ++b) {
+    if (clean.posedness_dem[b] != kIllposedUnregularised || !clean.compared[b]) continue;
+    if (ill++ % 2) continue;
+    cells.alpha_regularised[b] = cells.alpha[b] * (marked % 3 ? 1.0 : 0.2);
+    cells.alpha_U[3 * b] += cells.alpha[b] * 0.5 * d.omega * d.drum_radius;  // +0.5 ΩR
+    ++marked;
+  }
+  const CaseComparison k = compare_runs(d, {cells}).cases.at(0);
+  for (std::size_t b = 0; b < d.grid.size(); ++b)
+    if (cells.alpha_regularised[b] > 0) {
+      EXPECT_EQ(k.posedness_dem[b], kRegularised) << b;
+      EXPECT_EQ(k.posedness_continuum[b], kRegularised) << b;
+    }
+  EXPECT_EQ(k.on_dem_I.regularised.n, marked);
+  EXPECT_NEAR(k.on_dem_I.regularised.median, 0.5, 1e-9);
+  EXPECT_EQ(k.on_dem_I.illposed_unregularised.n, clean.on_dem_I.illposed_unregularised.n - marked);
+  EXPECT_LT(k.on_dem_I.illposed_unregularised.rms, 1e-12);  // the offset bins are not in it
+  EXPECT_LT(k.on_continuum_I.illposed_unregularised.rms, 1e-12);
+  EXPECT_EQ(k.on_dem_I.wellposed.n, clean.on_dem_I.wellposed.n);
+  std::size_t in_fit = 0, in_clean_fit = 0;
+  for (const BinnedMedian& m : k.medians) in_fit += m.n;
+  for (const BinnedMedian& m : clean.medians) in_clean_fit += m.n;
+  EXPECT_EQ(in_fit, in_clean_fit - marked);  // the change point is fitted over unregularised bins
+  for (const BinnedMedian& m : k.medians) EXPECT_LT(m.e_median, 1e-12);
+}
