@@ -88,18 +88,18 @@ bool FitReport::any() const {
   return false;
 }
 
-namespace {
-LawFit try_fit(const FitModel& m, const std::vector<double>& x, const std::vector<double>& y,
-               const std::vector<double>& w) {
+LawFit fit_law(const FitModel& m, const std::vector<double>& x, const std::vector<double>& y,
+               const std::vector<double>& w, int max_evaluations) {
   LawFit l{m, {}, {}};
   try {
-    l.result = fit(m, x, y, w);
+    l.result = fit(m, x, y, w, max_evaluations);
+  } catch (const FitNotConverged& e) {
+    l.error = e.what(), l.converged = false;
   } catch (const FitError& e) {
     l.error = e.what();
   }
   return l;
 }
-}  // namespace
 
 FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, bool weighted) {
   FitReport r;
@@ -107,8 +107,8 @@ FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, bo
   r.sample = read_valid_bins(path, filter);
   const std::vector<double> w = weighted ? r.sample.count : std::vector<double>{};
   for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()})
-    r.laws.push_back(try_fit(m, r.sample.I, r.sample.mu, w));
-  r.phi = try_fit(phi_model(), r.sample.I, r.sample.phi, w);
+    r.laws.push_back(fit_law(m, r.sample.I, r.sample.mu, w));
+  r.phi = fit_law(phi_model(), r.sample.I, r.sample.phi, w);
   return r;
 }
 
@@ -116,7 +116,7 @@ namespace {
 std::string num(double v) { return json_number(v); }
 void json_fit(std::ostringstream& o, const LawFit& l) {
   if (!l.ok()) {
-    o << "{\"error\": " << json_string(l.error) << "}";
+    o << "{\"error\": " << json_string(l.error) << ", \"converged\": " << (l.converged ? "null" : "false") << "}";
     return;
   }
   const FitModel& m = l.model;
@@ -126,7 +126,8 @@ void json_fit(std::ostringstream& o, const LawFit& l) {
     o << (k ? ", " : "") << "\"" << m.parameters[k] << "\": {\"value\": " << num(f.value[k])
       << ", \"std_error\": " << num(f.std_error[k]) << "}";
   const std::string why = continuum_unusable(l);
-  o << "}, \"rmse\": " << num(f.rmse) << ", \"bins\": " << f.points
+  o << "}, \"rmse\": " << num(f.rmse) << ", \"bins\": " << f.points << ", \"converged\": true, \"stopped_by\": "
+    << json_string(f.stopped_by) << ", \"iterations\": " << f.iterations
     << ", \"continuum\": " << (why.empty() ? std::string("\"usable\"") : json_string(why)) << "}";
 }
 }  // namespace

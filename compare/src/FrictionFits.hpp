@@ -27,6 +27,7 @@ struct LawFit {
   FitModel model;
   FitResult result;
   std::string error;  // why the data did not determine this law (then no result)
+  bool converged = true;  // false: Levenberg–Marquardt ran out of evaluations (error says so)
   bool ok() const { return error.empty(); }
 };
 
@@ -38,6 +39,10 @@ struct FitReport {
   bool any() const;          // at least one law fitted
 };
 
+// One law on its own: one the data cannot determine, or whose fit does not converge, is reported
+// with the reason, not fitted.
+LawFit fit_law(const FitModel& m, const std::vector<double>& x, const std::vector<double>& y,
+               const std::vector<double>& w, int max_evaluations = 2000);
 // Each law is fitted on its own: one the data cannot determine is reported, not fitted.
 FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, bool weight_by_count);
 

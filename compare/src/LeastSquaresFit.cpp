@@ -25,8 +25,24 @@ struct Residuals : Eigen::DenseFunctor<double> {
 };
 }  // namespace
 
+const char* levenberg_marquardt_status(int status) {
+  using namespace Eigen::LevenbergMarquardtSpace;
+  switch (status) {
+    case ImproperInputParameters: return "improper input parameters";
+    case RelativeReductionTooSmall: return "relative reduction of the sum of squares below ftol";
+    case RelativeErrorTooSmall: return "relative change of the parameters below xtol";
+    case RelativeErrorAndReductionTooSmall: return "relative reduction below ftol and change below xtol";
+    case CosinusTooSmall: return "residuals orthogonal to the Jacobian (gtol)";
+    case TooManyFunctionEvaluation: return "too many function evaluations";
+    case FtolTooSmall: return "no further reduction possible (machine precision)";
+    case XtolTooSmall: return "no further improvement of the parameters possible (machine precision)";
+    case GtolTooSmall: return "residuals orthogonal to the Jacobian to machine precision";
+    default: return "unknown status";
+  }
+}
+
 FitResult fit(const FitModel& m, const std::vector<double>& x, const std::vector<double>& y,
-              const std::vector<double>& w) {
+              const std::vector<double>& w, int max_evaluations) {
   const std::size_t n = x.size(), k = m.parameters.size();
   if (y.size() != n || (!w.empty() && w.size() != n)) throw FitError(m.name + ": data of different lengths");
   if (n <= k)
@@ -41,10 +57,13 @@ FitResult fit(const FitModel& m, const std::vector<double>& x, const std::vector
   Residuals f(m, x, y, sw);
   Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(m.start.data(), static_cast<Eigen::Index>(k));
   Eigen::LevenbergMarquardt<Residuals> lm(f);
-  lm.setMaxfev(2000);
+  lm.setMaxfev(max_evaluations);
   const auto status = lm.minimize(p);
   if (status == Eigen::LevenbergMarquardtSpace::ImproperInputParameters || !p.allFinite())
     throw FitError(m.name + ": the solver failed (status " + std::to_string(static_cast<int>(status)) + ")");
+  if (status == Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation)
+    throw FitNotConverged(m.name + ": not converged: Levenberg-Marquardt stopped after " + std::to_string(lm.nfev()) +
+                          " function evaluations (" + levenberg_marquardt_status(status) + ")");
 
   Eigen::VectorXd r(n);
   f(p, r);
@@ -60,6 +79,7 @@ FitResult fit(const FitModel& m, const std::vector<double>& x, const std::vector
   FitResult out;
   out.points = n;
   out.iterations = static_cast<int>(lm.iterations());
+  out.stopped_by = levenberg_marquardt_status(status);
   double wsum = 0;
   for (const double s : sw) wsum += s * s;
   out.rmse = std::sqrt(rss / wsum);

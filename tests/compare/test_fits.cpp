@@ -84,6 +84,32 @@ TEST(Fits, DegenerateInputIsAnErrorNotAFit) {
   }
 }
 
+// Levenberg–Marquardt out of evaluations: reported as not converged (in the law's result, fits.json
+// and the OpenFOAM fragment), never as fitted; with its budget the same data fit.
+TEST(Fits, AFitThatDoesNotConvergeIsReportedAsNotConverged) {
+  FitModel m = jop_model();
+  m.start = {0.2, 1.5, 0.01};  // far from the truth: Levenberg–Marquardt needs many steps
+  const Synthetic s = draw(m, {0.38, 0.64, 0.28}, 0.02, 11);
+  EXPECT_THROW(fit(m, s.I, s.mu, {}, 3), FitNotConverged);
+  FitReport r;
+  r.source = "synthetic";
+  r.laws = {fit_law(m, s.I, s.mu, {}, 3), fit_law(da_cruz_model(), s.I, s.mu, {}), fit_law(log_linear_model(), s.I, s.mu, {})};
+  r.phi = fit_law(phi_model(), s.I, s.mu, {});
+  const LawFit& stopped = r.laws[0];
+  EXPECT_FALSE(stopped.ok());
+  EXPECT_FALSE(stopped.converged);
+  EXPECT_NE(stopped.error.find("not converged"), std::string::npos) << stopped.error;
+  const std::string json = fits_json(r, {}, false);
+  EXPECT_NE(json.find("\"Jop\": {\"error\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"converged\": false"), std::string::npos) << json;
+  EXPECT_EQ(openfoam_fragment(r).find("JopMuICoeffs\n{"), std::string::npos) << openfoam_fragment(r);
+  EXPECT_NE(openfoam_fragment(r).find("logLinearMuICoeffs\n{"), std::string::npos) << openfoam_fragment(r);
+  const LawFit full = fit_law(m, s.I, s.mu, {});
+  ASSERT_TRUE(full.ok()) << full.error;
+  EXPECT_TRUE(full.converged);
+  EXPECT_FALSE(full.result.stopped_by.empty());
+}
+
 TEST(Fits, LawsAndDerivatives) {
   const muI::JopLaw j = muI::JopLaw::literature();
   EXPECT_NEAR(j.mu1, std::tan(20.9 * std::numbers::pi / 180), 1e-15);
