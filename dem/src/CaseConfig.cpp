@@ -243,6 +243,7 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
   c.homogenise_bin = r.number("homogenise.bin", positive, 2.5);
   c.homogenise_kernel = r.choice("homogenise.kernel", {"box", "lucy", "gauss"}, "box");
   c.homogenise_regression = r.choice("homogenise.regression", {"per-component", "least-squares"}, "per-component");
+  c.homogenise_axial_gradient = r.choice("homogenise.axial_gradient", {"zero", "regressed"}, "zero");
   c.homogenise_min_beads = r.number("homogenise.min_beads", non_negative, 10.0);
   c.sweep_rpm = r.numbers("sweep.rpm", non_negative, {c.rpm});
   r.reject_unknown();

@@ -53,7 +53,7 @@ struct CaseConfig {
   // [homogenise]: in-situ homogenisation by `dem run` into DIR/dem.h5 (stream protocol)
   bool homogenise_in_situ = false;
   double homogenise_bin = 2.5;  // bead diameters
-  std::string homogenise_kernel = "box", homogenise_regression = "per-component";
+  std::string homogenise_kernel = "box", homogenise_regression = "per-component", homogenise_axial_gradient = "zero";
   double homogenise_min_beads = 10;
   // [sweep]
   std::vector<double> sweep_rpm;

@@ -80,6 +80,7 @@ void write_fields(const std::string& path, const std::vector<HomogenisedRun>& ru
     f.attribute("/", "protocol", std::string(o.protocol == TimeProtocol::Stream ? "stream" : "groups"));
     f.attribute("/", "group_size", o.group_size);
     f.attribute("/", "regression", std::string(o.regression == Regression::PerComponent ? "per-component" : "least-squares"));
+    f.attribute("/", "axial_gradient", std::string(o.axial_gradient == AxialGradient::Zero ? "zero" : "regressed"));
     f.attribute("/", "min_beads", o.min_beads);
     f.create_group("/grid");
     f.attribute("/grid", "bin_size", bins.width());

@@ -163,8 +163,9 @@ PrimaryFields BinAccumulator::primaries() const {
       g = cvx * cxx.inverse();
     }
     for (int a = 0; a < 3; ++a) {
-      L[3 * a] = g(a, 0);
-      L[3 * a + 1] = g(a, 1);
+      const bool zero = a == 2 && o_.axial_gradient == AxialGradient::Zero;
+      L[3 * a] = zero ? 0.0 : g(a, 0);
+      L[3 * a + 1] = zero ? 0.0 : g(a, 1);
       L[3 * a + 2] = 0.0;
     }
   }
@@ -307,6 +308,7 @@ HomogeniserOptions homogeniser_options(const CaseConfig& c) {
   o.bin_size = c.homogenise_bin;
   o.kernel = kernel_shape(c.homogenise_kernel);
   o.regression = c.homogenise_regression == "least-squares" ? Regression::LeastSquares : Regression::PerComponent;
+  o.axial_gradient = c.homogenise_axial_gradient == "regressed" ? AxialGradient::Regressed : AxialGradient::Zero;
   o.min_beads = c.homogenise_min_beads;
   return o;
 }

@@ -14,12 +14,16 @@
 namespace rheodrum {
 
 enum class Regression { PerComponent, LeastSquares };
+// The axial row of L (∂v_z/∂x, ∂v_z/∂y): on a periodic axis the mean flow is plane, so regressed
+// it is noise only, and that noise enters |D| and I.
+enum class AxialGradient { Zero, Regressed };
 enum class TimeProtocol { Stream, Groups };
 
 struct HomogeniserOptions {
   double bin_size = 2.5;  // in bead diameters
   KernelShape kernel = KernelShape::Box;
   Regression regression = Regression::PerComponent;
+  AxialGradient axial_gradient = AxialGradient::Zero;
   TimeProtocol protocol = TimeProtocol::Stream;
   std::int64_t group_size = 10;  // snapshots per group (groups protocol)
   double min_beads = 10;         // mean beads per snapshot below which a bin is flagged

@@ -182,7 +182,8 @@ int main(int argc, char** argv) {
   info->add_option("--set", info_overrides, "Override a case key: section.key=value");
 
   std::vector<std::string> hom_runs;
-  std::string hom_out = "dem.h5", hom_kernel = "box", hom_protocol = "stream", hom_regression = "per-component";
+  std::string hom_out = "dem.h5", hom_kernel = "box", hom_protocol = "stream", hom_regression = "per-component",
+              hom_axial = "zero";
   HomogeniserOptions hom;
   CLI::App* homog = app.add_subcommand("homogenise", "Snapshots of runs -> continuum fields on bins (dem.h5, SPEC 3)");
   homog->add_option("runs", hom_runs, "Run directories (each: one speed)")->required();
@@ -195,6 +196,9 @@ int main(int argc, char** argv) {
   homog->add_option("--group-size", hom.group_size, "Snapshots per group (groups protocol)")->capture_default_str();
   homog->add_option("--regression", hom_regression, "Velocity-gradient regression")
       ->check(CLI::IsMember({"per-component", "least-squares"}))->capture_default_str();
+  homog->add_option("--axial-gradient", hom_axial,
+                    "The axial row of L (dv_z/dx, dv_z/dy): zero (the mean flow is plane) or regressed")
+      ->check(CLI::IsMember({"zero", "regressed"}))->capture_default_str();
   homog->add_option("--min-beads", hom.min_beads, "Beads per snapshot below which a bin is flagged")->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
@@ -224,6 +228,7 @@ int main(int argc, char** argv) {
       hom.kernel = kernel_shape(hom_kernel);
       hom.protocol = hom_protocol == "stream" ? TimeProtocol::Stream : TimeProtocol::Groups;
       hom.regression = hom_regression == "per-component" ? Regression::PerComponent : Regression::LeastSquares;
+      hom.axial_gradient = hom_axial == "zero" ? AxialGradient::Zero : AxialGradient::Regressed;
       if (!(hom.bin_size > 0)) throw ConfigError("--bin = " + std::to_string(hom.bin_size) + " must be > 0 (bead diameters)");
       std::vector<HomogenisedRun> runs;
       for (const auto& dir : hom_runs) {

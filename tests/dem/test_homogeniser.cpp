@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <random>
 
 #include "Bins.hpp"
 #include "FieldsWriter.hpp"
@@ -78,6 +79,36 @@ TEST(Homogeniser, UniformShearGradientIsExact) {
     }
     EXPECT_EQ(checked, 144u);
   }
+}
+
+// A uniform shear with random axial velocities (zero mean, as on a periodic axis): regressed, the
+// axial row of L is pure noise and raises |D| above the shear rate in every bin; zeroed (the
+// default), |D| is the shear rate exactly, and the in-plane gradient is untouched.
+TEST(Homogeniser, ZeroedAxialGradientRemovesTheNoiseOfAPlaneFlow) {
+  const double rate = 7.0, noise = 0.05;  // axial velocity spread, m/s (rate · bin ≈ 0.05 m/s)
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> vz(0.0, noise);
+  const SnapshotData s = lattice_snapshot(6 * 2.5 * d, [&](double, double y) { return std::array{rate * y, 0.0, vz(rng)}; });
+  HomogeniserOptions zero, regressed;
+  regressed.axial_gradient = AxialGradient::Regressed;
+  ASSERT_EQ(zero.axial_gradient, AxialGradient::Zero);
+  const FieldSet fz = fields_of(s, zero), fr = fields_of(s, regressed);
+  const Bins bins(2.5 * d, R, Lz);
+  std::size_t checked = 0;
+  double excess = 0;
+  for (std::size_t b = 0; b < bins.size(); ++b) {
+    if (at(fz, "count", b) < 20) continue;
+    ++checked;
+    EXPECT_NEAR(at(fz, "gamma_dot", b), rate, 1e-10 * rate);
+    EXPECT_NEAR(at(fz, "L", b, 1), rate, 1e-10 * rate);
+    EXPECT_EQ(at(fz, "L", b, 6), 0.0);
+    EXPECT_EQ(at(fz, "L", b, 7), 0.0);
+    EXPECT_EQ(at(fr, "L", b, 1), at(fz, "L", b, 1));
+    EXPECT_GT(at(fr, "gamma_dot", b), rate);  // the noise only ever adds to |D|
+    excess += at(fr, "gamma_dot", b) / rate - 1;
+  }
+  EXPECT_EQ(checked, 144u);
+  EXPECT_GT(excess / static_cast<double>(checked), 0.01);
 }
 
 TEST(Homogeniser, SolidRotationHasNoStrainRateAndUndefinedDirections) {
