@@ -9,6 +9,7 @@ add_library(rheodrum_dem STATIC
   src/Progress.cpp
   src/Run.cpp
   src/SnapshotWriter.cpp
+  src/Steadiness.cpp
   src/System.cpp
   src/ContactExperiment.cpp
   src/FieldsWriter.cpp

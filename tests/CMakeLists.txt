@@ -6,6 +6,7 @@ add_executable(dem_tests
   dem/test_friction.cpp
   dem/test_periodic.cpp
   dem/test_restart.cpp
+  dem/test_steadiness.cpp
   dem/test_bad_input.cpp
   dem/test_homogeniser.cpp
   dem/test_thread_ranges.cpp

@@ -113,6 +113,8 @@ class Reader {
   // Every leaf that was not read is a mistake (a typo, or a key of another version).
   void reject_unknown() const { walk(t_, ""); }
 
+  bool has(const std::string& key) const { return t_.at_path(key).node() != nullptr; }
+
  private:
   const toml::node* find(const std::string& key) {
     known_.insert(key);
@@ -233,9 +235,44 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
   c.seed = static_cast<std::uint64_t>(r.integer("initial.seed", 0));
   c.initial_speed = r.number("initial.velocity", non_negative);
   c.settle_time = r.number("initial.settle_time", non_negative);
-  c.spinup_time = r.number("run.spinup_time", non_negative);
-  c.sample_interval = r.integer("run.sample_interval", 1);
+  // Spin-up and sampling in seconds and steps, or in revolutions of the case's speed (the
+  // longer spin-up of the two holds); resolved here, so the rest of the code sees seconds/steps.
+  const double period = c.rpm > 0 ? 60.0 / c.rpm : INFINITY;
+  const bool spin_revs = r.has("run.spinup_revolutions");
+  c.spinup_time = r.number("run.spinup_time", non_negative, spin_revs ? std::optional<double>(0.0) : std::nullopt);
+  if (spin_revs) {
+    const double revs = r.number("run.spinup_revolutions", non_negative);
+    if (revs > 0 && !(c.rpm > 0)) r.fail("run.spinup_revolutions", "needs drum.rpm > 0");
+    if (revs > 0) c.spinup_time = std::max(c.spinup_time, revs * period);
+  }
+  c.spinup_until_steady = r.boolean("run.spinup_until_steady", false);
+  const double max_revs = r.number("run.spinup_max_revolutions", positive, 3.0);
+  if (c.spinup_until_steady) {
+    if (!(c.rpm > 0)) r.fail("run.spinup_until_steady", "needs drum.rpm > 0 (a turning drum)");
+    if (max_revs * period < c.spinup_time)
+      r.fail("run.spinup_max_revolutions", "= " + fmt(max_revs) + " is shorter than the spin-up itself (" +
+                                               fmt(c.spinup_time / period) + " revolutions)");
+    c.spinup_max_time = max_revs * period;
+  } else {
+    c.spinup_max_time = c.spinup_time;
+  }
+  const SteadinessTolerances tol;
+  c.steady_tolerance.kinetic = r.number("run.steady_tolerance_kinetic", positive, tol.kinetic);
+  c.steady_tolerance.centre = r.number("run.steady_tolerance_centre", positive, tol.centre);
+  c.steady_tolerance.angle_deg = r.number("run.steady_tolerance_angle", positive, tol.angle_deg);
   c.snapshots = r.integer("run.snapshots", 0);
+  const double sample_revs = r.number("run.sample_revolutions", non_negative, 0.0);  // 0: sample_interval instead
+  if (sample_revs > 0) {
+    if (r.has("run.sample_interval"))
+      r.fail("run.sample_revolutions", "and run.sample_interval both given: give one (the interval follows from the "
+                                       "other; run.sample_revolutions = 0 turns it off)");
+    const double revs = sample_revs;
+    if (!(c.rpm > 0)) r.fail("run.sample_revolutions", "needs drum.rpm > 0");
+    if (c.snapshots < 1) r.fail("run.snapshots", "must be >= 1 with run.sample_revolutions");
+    c.sample_interval = std::max<std::int64_t>(1, std::llround(revs * period / static_cast<double>(c.snapshots) / c.dt));
+  } else {
+    c.sample_interval = r.integer("run.sample_interval", 1);
+  }
   c.checkpoint_interval = r.integer("run.checkpoint_interval", 1, 100000);
   c.write_contacts = r.boolean("output.contacts", true);
   c.write_snapshots = r.boolean("output.snapshots", true);

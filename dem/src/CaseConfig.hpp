@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "Steadiness.hpp"
 #include "System.hpp"
 
 namespace rheodrum {
@@ -43,7 +44,10 @@ struct CaseConfig {
   double initial_speed = 0;     // amplitude of random initial velocities [m/s]
   double settle_time = 0;       // [s], drum at rest
   // [run]
-  double spinup_time = 0;       // [s] at the case's speed before sampling
+  double spinup_time = 0;       // [s] at the case's speed before sampling (at least)
+  bool spinup_until_steady = false;  // extend the spin-up until steady (Steadiness.hpp) ...
+  double spinup_max_time = 0;        // ... but no longer than this [s]
+  SteadinessTolerances steady_tolerance;
   std::int64_t sample_interval = 0;  // steps between snapshots
   std::int64_t snapshots = 0;
   std::int64_t checkpoint_interval = 0;  // steps

@@ -105,6 +105,8 @@ void write_fields(const std::string& path, const std::vector<HomogenisedRun>& ru
       f.attribute(grp, "snapshots", r.snapshots);
       f.attribute(grp, "groups", r.groups);
       f.attribute(grp, "contacts", r.contacts);
+      f.attribute(grp, "steady_snapshots", r.steady_snapshots);
+      f.attribute(grp, "first_snapshot_time", r.first_snapshot_time);
       f.attribute(grp, "source", r.source);
       f.attribute(grp, "case", r.case_text);
       for (const auto& [name, fld] : r.fields) {

@@ -137,6 +137,10 @@ bool Hdf5File::exists(const std::string& name) const {
   return H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) > 0;
 }
 
+bool Hdf5File::has_attribute(const std::string& object, const std::string& name) const {
+  return H5Aexists_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
 namespace {
 template <class T>
 std::vector<T> read_dataset(hid_t file, const std::string& path, const std::string& name, hid_t type, std::size_t& rows,

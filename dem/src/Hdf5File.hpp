@@ -60,6 +60,7 @@ class Hdf5File {
   double read_double_attribute(const std::string& object, const std::string& name) const;
   std::string read_string_attribute(const std::string& object, const std::string& name) const;
   bool exists(const std::string& name) const;
+  bool has_attribute(const std::string& object, const std::string& name) const;
   std::vector<std::string> group_names(const std::string& group) const;  // its member groups, in name order
 
   void close();

@@ -341,6 +341,8 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
         throw std::invalid_argument(snap.path + ": is at " + std::to_string(snap.rpm) + " rpm, the run's first snapshot at " +
                                     std::to_string(r.rpm) + " rpm; give each run directory separately");
       acc.add(snap);
+      if (s == 0) r.first_snapshot_time = snap.time;
+      if (snap.steady >= 0) r.steady_snapshots = std::max<std::int64_t>(r.steady_snapshots, 0) + snap.steady;
     }
     r.contacts += acc.contacts_processed();
     if (groups == 1) mean = acc.primaries();

@@ -3,6 +3,7 @@
 // per-bin sums (memory independent of their number); primaries() turns sums into density,
 // velocity, kinetic and contact stress and the regression velocity gradient; derive() gives
 // everything else. See docs/homogenisation.md.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -86,6 +87,8 @@ struct HomogenisedRun {
   double rpm = 0, omega = 0;
   std::string case_text, source;
   std::int64_t snapshots = 0, groups = 0, contacts = 0;
+  std::int64_t steady_snapshots = -1;  // snapshots the run judged steady (-1: not judged)
+  double first_snapshot_time = NAN;    // [s] of the run's clock (the spin-up ended one interval before)
   FieldSet fields;
 };
 

@@ -21,6 +21,7 @@ class Progress {
     if (step % interval == 0 || step == total_) maybe_print(step, sim_time, phase);
   }
   void finish(std::int64_t step, double sim_time);
+  void set_total(std::int64_t total_steps) { total_ = total_steps; }  // the run's length became known
   // Particle-steps per second since construction.
   double rate(std::int64_t step) const;
 

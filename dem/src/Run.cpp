@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <cstring>
 #include <memory>
 
 #include "Checkpoint.hpp"
@@ -16,6 +17,7 @@
 #include "SnapshotReader.hpp"
 #include "LatticeFill.hpp"
 #include "Progress.hpp"
+#include "Steadiness.hpp"
 #include "SnapshotWriter.hpp"
 
 namespace rheodrum {
@@ -60,6 +62,38 @@ void prepare_directory(const RunOptions& o) {
     throw RunError(o.out_dir + ": nothing to resume (no " + std::string(checkpoint_file) + ")");
 }
 
+// The checkpoint's extra state: the in-situ homogeniser's sums, the steadiness judge's window and
+// where sampling starts (decided during the run when the spin-up lasts until steady). A blob
+// without the tag is an older checkpoint's: the homogeniser's sums alone.
+constexpr char run_state_tag[8] = {'r', 'd', 'r', 'u', 'n', 's', 't', '1'};
+
+std::vector<char> pack_run_state(const std::vector<std::vector<char>>& parts) {
+  std::vector<char> out(run_state_tag, run_state_tag + sizeof run_state_tag);
+  for (const auto& p : parts) {
+    const std::uint64_t n = p.size();
+    out.insert(out.end(), reinterpret_cast<const char*>(&n), reinterpret_cast<const char*>(&n) + sizeof n);
+    out.insert(out.end(), p.begin(), p.end());
+  }
+  return out;
+}
+
+std::vector<std::vector<char>> unpack_run_state(const std::vector<char>& in, std::size_t parts) {
+  if (in.size() < sizeof run_state_tag || !std::equal(run_state_tag, run_state_tag + sizeof run_state_tag, in.begin()))
+    return {in};  // an older checkpoint
+  std::vector<std::vector<char>> out;
+  std::size_t at = sizeof run_state_tag;
+  for (std::size_t k = 0; k < parts; ++k) {
+    std::uint64_t n = 0;
+    if (at + sizeof n > in.size()) throw RunError("the checkpoint's run state is damaged");
+    std::memcpy(&n, in.data() + at, sizeof n);
+    at += sizeof n;
+    if (at + n > in.size()) throw RunError("the checkpoint's run state is damaged");
+    out.emplace_back(in.begin() + static_cast<std::ptrdiff_t>(at), in.begin() + static_cast<std::ptrdiff_t>(at + n));
+    at += n;
+  }
+  return out;
+}
+
 struct LogFile {
   explicit LogFile(const std::string& path) : f(std::fopen(path.c_str(), "a")) {
     if (!f) throw RunError(path + ": cannot open log");
@@ -87,6 +121,10 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   ph.settle = o.init_from.empty() ? steps_for(c.settle_time, c.dt) : 0;
   ph.spinup = steps_for(c.spinup_time, c.dt);
   ph.sampling = c.snapshots * c.sample_interval;
+  const std::int64_t spinup_min = ph.spinup, spinup_max = steps_for(c.spinup_max_time, c.dt);
+  // Until the spin-up has been judged steady, sampling is put off to the latest it may start.
+  bool sampling_decided = !c.spinup_until_steady;
+  if (!sampling_decided) ph.spinup = spinup_max;
   // The case, and where the run starts from, identify it: resume refuses anything else.
   const std::uint64_t fingerprint =
       fnv1a(o.init_from.data(), o.init_from.size(), fnv1a(c.source.data(), c.source.size()));
@@ -108,12 +146,33 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   if (c.homogenise_in_situ)
     fields = std::make_unique<BinAccumulator>(
         DrumGeometry{sp.bead_diameter, sp.bead_density, sp.drum_radius, sp.length_z}, hom);
+  // Steadiness is judged while the drum turns: during the spin-up and the sampling.
+  const double period = c.rpm > 0 ? 60.0 / c.rpm : 0.0;
+  std::unique_ptr<SteadinessJudge> judge;
+  const std::int64_t judge_every = period > 0 ? steadiness_interval(period, c.dt) : 0;
+  if (period > 0) judge = std::make_unique<SteadinessJudge>(period, sp.drum_radius, c.steady_tolerance);
+  std::int64_t steady_snapshots = 0;
+  const auto run_state = [&] {
+    std::vector<char> phase(sizeof(std::int64_t) * 3);
+    const std::int64_t v[3] = {sampling_decided ? 1 : 0, ph.spinup, steady_snapshots};
+    std::memcpy(phase.data(), v, sizeof v);
+    return pack_run_state({fields ? fields->serialise() : std::vector<char>{}, judge ? judge->serialise() : std::vector<char>{},
+                           phase});
+  };
   if (o.resume) {
     const CheckpointHeader h = read_checkpoint(o.out_dir + "/" + checkpoint_file, s);
     if (h.fingerprint != fingerprint)
       throw RunError(o.out_dir + "/" + checkpoint_file +
                      ": belongs to a different case, overrides or starting state; resume with the same ones");
-    if (fields) fields->restore(h.extra);
+    const std::vector<std::vector<char>> parts = unpack_run_state(h.extra, 3);
+    if (fields) fields->restore(parts[0]);
+    if (parts.size() == 3) {
+      if (judge && !parts[1].empty()) judge->restore(parts[1]);
+      std::int64_t v[3] = {};
+      if (parts[2].size() != sizeof v) throw RunError(o.out_dir + "/" + checkpoint_file + ": its run state is damaged");
+      std::memcpy(v, parts[2].data(), sizeof v);
+      sampling_decided = v[0] != 0, ph.spinup = v[1], steady_snapshots = v[2];
+    }
   } else if (!init_ckpt.empty()) {
     const CheckpointHeader h = read_checkpoint(init_ckpt, s);
     if (h.particles != n_beads)
@@ -135,11 +194,16 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   std::fprintf(log.f, "%s rheodrum dem %s: %s run in %s, %zu beads, dt = %.6g s, %d threads\n", now_text().c_str(),
                RHEODRUM_VERSION, o.resume ? "resumed" : (o.init_from.empty() ? "fresh" : "chained"),
                o.out_dir.c_str(), n, c.dt, omp_get_max_threads());
-  std::fprintf(log.f, "  phases [steps]: settle %lld, spin-up %lld, sampling %lld (%lld snapshots every %lld)%s%s\n",
-               static_cast<long long>(ph.settle), static_cast<long long>(ph.spinup),
+  std::fprintf(log.f, "  phases [steps]: settle %lld, spin-up %lld%s, sampling %lld (%lld snapshots every %lld)%s%s\n",
+               static_cast<long long>(ph.settle), static_cast<long long>(spinup_min),
+               c.spinup_until_steady ? (" or more, until steady (at most " + std::to_string(spinup_max) + ")").c_str() : "",
                static_cast<long long>(ph.sampling), static_cast<long long>(c.snapshots),
                static_cast<long long>(c.sample_interval), o.init_from.empty() ? "" : ", from ",
                o.init_from.c_str());
+  if (judge)
+    std::fprintf(log.f, "  steadiness: judged every %lld steps on the drift over half a revolution; tolerances: kinetic "
+                 "energy %.3g %%, centre of mass %.3g %% R, angle of repose %.3g deg\n", static_cast<long long>(judge_every),
+                 100 * c.steady_tolerance.kinetic, 100 * c.steady_tolerance.centre, c.steady_tolerance.angle_deg);
   if (o.resume) std::fprintf(log.f, "  resuming at step %lld\n", static_cast<long long>(s.step_count()));
   std::fflush(log.f);
 
@@ -150,11 +214,35 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   const std::int64_t first = s.step_count();
 
   const auto checkpoint = [&] {
-    write_checkpoint(o.out_dir + "/" + checkpoint_file, s, fingerprint, fields ? fields->serialise() : std::vector<char>{});
+    write_checkpoint(o.out_dir + "/" + checkpoint_file, s, fingerprint, run_state());
     const Energies e = s.energies();
-    std::fprintf(log.f, "  step %lld t = %.6g s: checkpoint; kinetic %.6g J (rotational %.6g J), contacts %zu\n",
+    std::fprintf(log.f, "  step %lld t = %.6g s: checkpoint; kinetic %.6g J (rotational %.6g J), contacts %zu%s%s\n",
                  static_cast<long long>(s.step_count()), s.time(), e.kinetic_translational + e.kinetic_rotational,
-                 e.kinetic_rotational, s.contacts().size());
+                 e.kinetic_rotational, s.contacts().size(), judge ? "; " : "", judge ? judge->verdict().text().c_str() : "");
+    std::fflush(log.f);
+  };
+  // A measure of the bed every judge_every steps once the drum turns; the verdict is logged when
+  // it changes, and decides when sampling starts if the spin-up lasts until steady.
+  const auto look_at_steadiness = [&](std::int64_t k) {
+    if (!judge || k <= ph.settle) return;
+    const bool at_limit = !sampling_decided && k - ph.settle >= spinup_max;
+    if ((k - ph.settle) % judge_every != 0 && !at_limit) return;
+    if ((k - ph.settle) % judge_every == 0) {
+      const bool was = judge->verdict().steady;
+      judge->add(measure_bed(s));
+      const SteadinessVerdict& v = judge->verdict();
+      if (v.judged && v.steady != was)
+        std::fprintf(log.f, "  t = %.6g s (%s): %s\n", s.time(), ph.name(k - 1), v.text().c_str());
+    }
+    const SteadinessVerdict& v = judge->verdict();
+    if (!sampling_decided && k - ph.settle >= spinup_min && (v.steady || at_limit)) {
+      sampling_decided = true;
+      ph.spinup = k - ph.settle;
+      progress.set_total(ph.total());
+      std::fprintf(log.f, "  t = %.6g s: spin-up ends after %.4g s (%.3g revolutions), %s; sampling starts\n", s.time(),
+                   static_cast<double>(ph.spinup) * c.dt, static_cast<double>(ph.spinup) * c.dt / period,
+                   v.steady ? "steady" : "NOT steady by the spin-up's limit (run.spinup_max_revolutions)");
+    }
     std::fflush(log.f);
   };
 
@@ -168,6 +256,8 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     std::int64_t next = std::min({ph.total(), next_multiple(0, Progress::interval),
                                   next_multiple(0, c.checkpoint_interval),
                                   next_multiple(ph.sampling_start(), c.sample_interval)});
+    if (judge) next = std::min(next, next_multiple(ph.settle, judge_every));
+    if (!sampling_decided && k < ph.settle + spinup_max) next = std::min(next, ph.settle + spinup_max);
     if (k < ph.settle) next = std::min(next, ph.settle);  // the drum starts turning
     if (o.stop_at >= 0) next = std::min(next, std::max(o.stop_at, k + 1));
     return next;
@@ -178,10 +268,18 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
       s.set_omega(s.step_count() < ph.settle ? 0.0 : c.omega());
       s.advance(next_look(s.step_count()) - s.step_count());
       const std::int64_t k = s.step_count();
-      if (k > ph.sampling_start() && (k - ph.sampling_start()) % c.sample_interval == 0) {
+      look_at_steadiness(k);
+      if (sampling_decided && k > ph.sampling_start() && (k - ph.sampling_start()) % c.sample_interval == 0) {
         const std::int64_t index = (k - ph.sampling_start()) / c.sample_interval;
+        std::vector<std::pair<std::string, double>> verdict;
+        if (judge) {
+          const SteadinessVerdict& v = judge->verdict();
+          verdict = {{"steady", v.judged ? (v.steady ? 1.0 : 0.0) : -1.0}, {"kinetic_drift", v.kinetic_drift},
+                     {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
+          steady_snapshots += v.judged && v.steady;
+        }
         if (c.write_snapshots) {
-          writer.write(s, SnapshotWriter::snapshot_name(index), index);
+          writer.write(s, SnapshotWriter::snapshot_name(index), index, verdict);
           writer.write_xdmf(index, n, t0, dt_sample);
         }
         if (fields) fields->add(capture_snapshot(s, c.rpm));
@@ -214,11 +312,17 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     r.snapshots = fields->snapshots();
     r.groups = 1;
     r.contacts = fields->contacts_processed();
+    r.steady_snapshots = judge ? steady_snapshots : -1;
+    r.first_snapshot_time = static_cast<double>(ph.sampling_start() + c.sample_interval) * c.dt;
     r.fields = derive(fields->primaries(), fields->bins(), r.geometry, hom);
     write_fields(o.out_dir + "/dem.h5", {r}, hom);
   }
   writer.write(s, final_file, c.snapshots);
   progress.finish(s.step_count(), s.time());
+  if (judge)
+    std::fprintf(log.f, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
+                 static_cast<double>(ph.spinup) * c.dt, static_cast<double>(ph.spinup) * c.dt / period,
+                 static_cast<long long>(steady_snapshots), static_cast<long long>(c.snapshots), judge->verdict().text().c_str());
   std::fprintf(log.f, "%s complete: %lld steps in this invocation, %.4g particle-steps/s\n\n", now_text().c_str(),
                static_cast<long long>(s.step_count() - first), rate);
   return {true, s.step_count() - first, rate};

@@ -23,6 +23,7 @@ SnapshotData read_snapshot(const std::string& path, bool with_contacts) {
   s.length_z = f.read_double_attribute("/", "length_z");
   s.gravity = f.read_double_attribute("/", "gravity");
   s.case_text = f.read_string_attribute("/", "case");
+  if (f.has_attribute("/", "steady")) s.steady = static_cast<int>(f.read_double_attribute("/", "steady"));
   std::size_t rows = 0, cols = 0;
   s.position = f.read_doubles("/particles/position", rows, cols);
   const std::size_t n = rows;

@@ -11,6 +11,7 @@ struct SnapshotData {
   double time = 0, rpm = 0, omega = 0;
   double bead_diameter = 0, bead_density = 0, drum_radius = 0, length_z = 0, gravity = 0;
   std::string case_text;
+  int steady = -1;  // the run's steadiness verdict when it was written: 1, 0, or -1 not judged
   std::vector<double> position, velocity;  // N × 3, row-major
   std::vector<std::int64_t> id;            // N: bead id of each row
   std::vector<std::int64_t> pair;          // M × 2 (j = -1: wall)

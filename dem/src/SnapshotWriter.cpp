@@ -38,7 +38,8 @@ void put(std::vector<double>& out, std::size_t row, const Vec3& v) {
 }
 }  // namespace
 
-std::string SnapshotWriter::write(const System& s, const std::string& relative, std::int64_t index) const {
+std::string SnapshotWriter::write(const System& s, const std::string& relative, std::int64_t index,
+                                  const std::vector<std::pair<std::string, double>>& attributes) const {
   const std::string path = dir_ + "/" + relative;
   const std::string tmp = path + ".tmp";
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
@@ -62,6 +63,7 @@ std::string SnapshotWriter::write(const System& s, const std::string& relative, 
     f.attribute("/", "gravity", -p.gravity.y);
     f.attribute("/", "dt", p.dt);
     f.attribute("/", "case", info_.case_text);
+    for (const auto& [name, value] : attributes) f.attribute("/", name, value);
 
     f.create_group("/particles");
     f.write("/particles/position", rows_of(pd.position), n, 3);

@@ -3,6 +3,8 @@
 // Every file is written under a temporary name and renamed, so nothing partial looks complete.
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "System.hpp"
 
@@ -20,8 +22,9 @@ class SnapshotWriter {
 
   static std::string snapshot_name(std::int64_t index);  // snapshots/snapshot_00001.h5
 
-  // Writes DIR/<relative> atomically and returns its path.
-  std::string write(const System& s, const std::string& relative, std::int64_t index) const;
+  // Writes DIR/<relative> atomically and returns its path; `attributes` go on the root too.
+  std::string write(const System& s, const std::string& relative, std::int64_t index,
+                    const std::vector<std::pair<std::string, double>>& attributes = {}) const;
   // DIR/snapshots.xdmf for snapshots 1..count, snapshot k at time t0 + k·dt_sample.
   void write_xdmf(std::int64_t count, std::size_t particles, double t0, double dt_sample) const;
 

@@ -98,11 +98,17 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
   std::printf("%-10s %12s %12s %12s %16s\n", "speed", "settle", "spin-up", "sampling", "particle-steps");
   bool first = true;
   for (const double rpm : base.sweep_rpm) {
-    const auto settle = first ? std::llround(base.settle_time / base.dt) : 0LL;
-    const auto spin = std::llround(base.spinup_time / base.dt);
-    const auto sample = static_cast<long long>(base.snapshots * base.sample_interval);
+    // Each speed resolved on its own: spin-up and sampling may be given in revolutions.
+    std::vector<std::string> ov = overrides;
+    ov.push_back("drum.rpm=" + std::to_string(rpm));
+    const CaseConfig c = load_case(case_path, ov);
+    const auto settle = first ? std::llround(c.settle_time / c.dt) : 0LL;
+    const auto spin = std::llround(c.spinup_time / c.dt);
+    const auto sample = static_cast<long long>(c.snapshots * c.sample_interval);
     const double ps = n * static_cast<double>(settle + spin + sample);
-    std::printf("%-10s %12lld %12lld %12lld %16.4g\n", run_group_name(rpm).c_str(), settle, spin, sample, ps);
+    std::printf("%-10s %12lld %12lld %12lld %16.4g%s\n", run_group_name(rpm).c_str(), settle, spin, sample, ps,
+                c.spinup_until_steady ? (" (spin-up until steady: up to " +
+                                         std::to_string(std::llround(c.spinup_max_time / c.dt)) + ")").c_str() : "");
     total += ps;
     first = false;
   }
@@ -239,6 +245,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "homogenise: %s: %lld snapshots, %lld contacts in %.2f s (%.3g contacts/s)\n", dir.c_str(),
                      static_cast<long long>(r.snapshots), static_cast<long long>(r.contacts), secs,
                      static_cast<double>(r.contacts) / secs);
+        if (r.steady_snapshots >= 0)
+          std::fprintf(stderr, "homogenise: %s: %lld of the %lld snapshots taken when the run judged the flow steady%s\n",
+                       dir.c_str(), static_cast<long long>(r.steady_snapshots), static_cast<long long>(r.snapshots),
+                       r.steady_snapshots < r.snapshots ? " (see its log.txt)" : "");
+        else
+          std::fprintf(stderr, "homogenise: %s: its snapshots carry no steadiness verdict (an older run)\n", dir.c_str());
         if (runs.size() > 1 && !(r.geometry == runs.front().geometry))
           throw std::invalid_argument(dir + ": is another drum than " + runs.front().source +
                                       "; one dem.h5 holds runs of one drum");

@@ -40,7 +40,8 @@ TEST(Figures, SmallDrumProducesEveryPromisedFile) {
   std::string out;
   ASSERT_EQ(sh(std::string(DEM_EXECUTABLE) + " run " + src + "/cases/drum-d60/dem.toml --out " + d +
                    "/run --quiet --set drum.diameter=0.075 --set drum.length=0.012 --set initial.settle_time=0.1"
-                   " --set run.spinup_time=0.1 --set run.snapshots=4 --set run.sample_interval=500",
+                   " --set run.spinup_time=0.1 --set run.spinup_revolutions=0 --set run.spinup_until_steady=false"
+                   " --set run.snapshots=4 --set run.sample_revolutions=0 --set run.sample_interval=500",
                &out),
             0)
       << out;

@@ -30,7 +30,8 @@ inline std::string paper_case_path() { return std::string(RHEODRUM_SOURCE_DIR) +
 inline std::vector<std::string> tiny_overrides() {
   return {"drum.diameter=0.045",     "drum.length=0.012",   "initial.settle_time=0.005",
           "run.spinup_time=0.005",   "run.snapshots=4",     "run.sample_interval=250",
-          "run.checkpoint_interval=500", "drum.rpm=30.0"};
+          "run.checkpoint_interval=500", "drum.rpm=30.0",
+          "run.spinup_revolutions=0", "run.sample_revolutions=0", "run.spinup_until_steady=false"};
 }
 
 inline CaseConfig tiny_case(std::vector<std::string> extra = {}) {

@@ -59,7 +59,8 @@ TEST(BadInput, OutOfRangeValues) {
   expect_mentions(config_error(quick_text(), {"materials.beads.normal_restitution=1.5"}),
                   {"materials.beads.normal_restitution"});
   expect_mentions(config_error(quick_text(), {"contact.tangential_model=\"hertz\""}), {"contact.tangential_model", "yade"});
-  expect_mentions(config_error(quick_text(), {"run.sample_interval=0"}), {"run.sample_interval", ">= 1"});
+  expect_mentions(config_error(quick_text(), {"run.sample_revolutions=0", "run.sample_interval=0"}),
+                  {"run.sample_interval", ">= 1"});
 }
 
 TEST(BadInputCommand, ConfigErrorsExitNonZeroNamingTheKey) {
