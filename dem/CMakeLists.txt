@@ -12,6 +12,7 @@ add_library(rheodrum_dem STATIC
   src/Steadiness.cpp
   src/System.cpp
   src/ContactExperiment.cpp
+  src/FieldErrors.cpp
   src/FieldsWriter.cpp
   src/Homogeniser.cpp
   src/SnapshotReader.cpp

@@ -67,6 +67,9 @@ BinSample read_valid_bins(const std::string& path, const SampleFilter& filter) {
   for (const auto& run : runs) {
     const auto valid = read(f, "/" + run + "/valid"), I = read(f, "/" + run + "/I"), mu = read(f, "/" + run + "/mu"),
                phi = read(f, "/" + run + "/phi"), count = read(f, "/" + run + "/count");
+    const bool has_err = f.exists("/" + run + "/mu_err") && f.exists("/" + run + "/phi_err");
+    const auto mu_err = has_err ? read(f, "/" + run + "/mu_err") : std::vector<double>(valid.size(), NAN);
+    const auto phi_err = has_err ? read(f, "/" + run + "/phi_err") : std::vector<double>(valid.size(), NAN);
     for (std::size_t b = 0; b < valid.size(); ++b) {
       if (valid[b] != 1.0) continue;
       if (!std::isfinite(I[b]) || !std::isfinite(mu[b]) || !std::isfinite(phi[b]))
@@ -76,6 +79,8 @@ BinSample read_valid_bins(const std::string& path, const SampleFilter& filter) {
       s.mu.push_back(mu[b]);
       s.phi.push_back(phi[b]);
       s.count.push_back(count[b]);
+      s.mu_err.push_back(mu_err[b]);
+      s.phi_err.push_back(phi_err[b]);
     }
     s.runs.push_back(run);
   }
@@ -101,14 +106,34 @@ LawFit fit_law(const FitModel& m, const std::vector<double>& x, const std::vecto
   return l;
 }
 
-FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, bool weighted) {
+const char* fit_weight_name(FitWeight w) {
+  return w == FitWeight::None ? "none" : w == FitWeight::Count ? "count" : "error";
+}
+
+namespace {
+std::vector<double> inverse_variance(const std::vector<double>& err, const std::string& what, const std::string& path) {
+  std::vector<double> w;
+  for (double e : err) {
+    if (!(e > 0) || !std::isfinite(e))
+      throw FitError(path + ": --weight error needs a positive statistical error of " + what + " in every bin fitted, and " +
+                     what + "_err is missing or not positive there (homogenised in situ, or too few blocks for errors)");
+    w.push_back(1.0 / (e * e));
+  }
+  return w;
+}
+}  // namespace
+
+FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, FitWeight weight) {
   FitReport r;
   r.source = path;
   r.sample = read_valid_bins(path, filter);
-  const std::vector<double> w = weighted ? r.sample.count : std::vector<double>{};
+  std::vector<double> w_mu, w_phi;
+  if (weight == FitWeight::Count) w_mu = w_phi = r.sample.count;
+  if (weight == FitWeight::Error)
+    w_mu = inverse_variance(r.sample.mu_err, "mu", path), w_phi = inverse_variance(r.sample.phi_err, "phi", path);
   for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()})
-    r.laws.push_back(fit_law(m, r.sample.I, r.sample.mu, w));
-  r.phi = fit_law(phi_model(), r.sample.I, r.sample.phi, w);
+    r.laws.push_back(fit_law(m, r.sample.I, r.sample.mu, w_mu));
+  r.phi = fit_law(phi_model(), r.sample.I, r.sample.phi, w_phi);
   return r;
 }
 
@@ -132,12 +157,13 @@ void json_fit(std::ostringstream& o, const LawFit& l) {
 }
 }  // namespace
 
-std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted) {
+std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weight) {
   std::ostringstream o;
   o << "{\n  \"source\": \"" << r.source << "\",\n  \"runs\": [";
   for (std::size_t k = 0; k < r.sample.runs.size(); ++k) o << (k ? ", " : "") << "\"" << r.sample.runs[k] << "\"";
   o << "],\n  \"bins\": " << r.sample.I.size() << ",\n  \"I_range\": [" << num(f.I_min) << ", "
-    << (std::isinf(f.I_max) ? std::string("null") : num(f.I_max)) << "],\n  \"weighted\": " << (weighted ? "true" : "false")
+    << (std::isinf(f.I_max) ? std::string("null") : num(f.I_max)) << "],\n  \"weighted\": " << (weight != FitWeight::None ? "true" : "false") << ", \"weight\": \""
+    << fit_weight_name(weight) << "\""
     << ",\n  \"laws\": {\n";
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
     o << "    \"" << r.laws[k].model.name << "\": ";

@@ -15,6 +15,7 @@ FitModel phi_model();         // φ = φ₀ − a I
 // The valid bins of the runs of a dem.h5 file, optionally restricted.
 struct BinSample {
   std::vector<double> I, mu, phi, count;
+  std::vector<double> mu_err, phi_err;  // statistical errors (NaN where dem.h5 has none)
   std::vector<std::string> runs;  // group names used
 };
 struct SampleFilter {
@@ -44,9 +45,13 @@ struct FitReport {
 LawFit fit_law(const FitModel& m, const std::vector<double>& x, const std::vector<double>& y,
                const std::vector<double>& w, int max_evaluations = 2000);
 // Each law is fitted on its own: one the data cannot determine is reported, not fitted.
-FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, bool weight_by_count);
+// Weights of the bins: none (the reference study's), the bead count, or 1/err² of the fitted
+// quantity (weighted least squares on the homogeniser's statistical errors).
+enum class FitWeight { None, Count, Error };
+const char* fit_weight_name(FitWeight w);
+FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, FitWeight weight);
 
-std::string fits_json(const FitReport& r, const SampleFilter& f, bool weighted);
+std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weight);
 std::string fits_table(const FitReport& r);
 // The fitted coefficients as OpenFOAM dictionary entries (JopMuICoeffs, daCruzMuICoeffs,
 // logLinearMuICoeffs), ready to #include in a continuum case's transportProperties.

@@ -144,8 +144,9 @@ int main(int argc, char** argv) {
   fitc->add_option("--I-min", filter.I_min, "Use bins with I >= this")->check(CLI::NonNegativeNumber);
   fitc->add_option("--I-max", filter.I_max, "Use bins with I <= this")->check(CLI::PositiveNumber);
   fitc->add_option("--runs", filter.runs, "Use only these runs (group names, e.g. rpm14)")->delimiter(',');
-  fitc->add_option("--weight", weight, "none (the reference study) or count (beads per bin)")
-      ->check(CLI::IsMember({"none", "count"}))->capture_default_str();
+  fitc->add_option("--weight", weight,
+                   "none (the reference study), count (beads per bin) or error (1/err^2 of mu and phi, from dem.h5's *_err)")
+      ->check(CLI::IsMember({"none", "count", "error"}))->capture_default_str();
   std::string drum_case;
   int drum_times = 1;
   double drum_bin = 2.5;
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!(filter.I_min < filter.I_max)) throw FitError("--I-min must be below --I-max");
-    const bool weighted = weight == "count";
+    const FitWeight weighted = weight == "count" ? FitWeight::Count : weight == "error" ? FitWeight::Error : FitWeight::None;
     const FitReport r = fit_dem_fields(dem_h5, filter, weighted);
     std::filesystem::create_directories(out);
     write_text(out + "/fits.json", fits_json(r, filter, weighted));

@@ -107,6 +107,10 @@ void write_fields(const std::string& path, const std::vector<HomogenisedRun>& ru
       f.attribute(grp, "contacts", r.contacts);
       f.attribute(grp, "steady_snapshots", r.steady_snapshots);
       f.attribute(grp, "first_snapshot_time", r.first_snapshot_time);
+      f.attribute(grp, "error_blocks", r.errors.blocks);
+      f.attribute(grp, "error_block_length", r.errors.block_length);
+      f.attribute(grp, "autocorrelation_snapshots", r.errors.autocorrelation_snapshots);
+      f.attribute(grp, "smallest_resolved_I", r.errors.smallest_resolved_I);
       f.attribute(grp, "source", r.source);
       f.attribute(grp, "case", r.case_text);
       for (const auto& [name, fld] : r.fields) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "CaseConfig.hpp"
+#include "FieldErrors.hpp"
 #include "PrincipalAxes.hpp"
 
 namespace rheodrum {
@@ -104,6 +105,18 @@ void BinAccumulator::add(const SnapshotData& s) {
   }
   ++snapshots_;
   contacts_ += static_cast<std::int64_t>(nc);
+}
+
+void BinAccumulator::merge(const BinAccumulator& o) {
+  if (!(o.g_ == g_) || o.sums_.size() != sums_.size()) throw std::invalid_argument("BinAccumulator::merge: another drum or grid");
+  static_assert(sizeof(Sums) % sizeof(double) == 0);
+  for (std::size_t b = 0; b < sums_.size(); ++b) {
+    auto* a = reinterpret_cast<double*>(&sums_[b]);
+    const auto* c = reinterpret_cast<const double*>(&o.sums_[b]);
+    for (std::size_t k = 0; k < sizeof(Sums) / sizeof(double); ++k) a[k] += c[k];
+  }
+  snapshots_ += o.snapshots_;
+  contacts_ += o.contacts_;
 }
 
 std::vector<char> BinAccumulator::serialise() const {
@@ -332,6 +345,7 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
   const std::int64_t groups = total / group;
   PrimaryFields mean;
   Bins bins(o.bin_size * r.geometry.bead_diameter, r.geometry.drum_radius, r.geometry.length_z);
+  FieldErrorEstimator errors(r.geometry, o, total);
   mean.resize(bins.size());
   for (std::int64_t k = 0; k < groups; ++k) {
     BinAccumulator acc(r.geometry, o);
@@ -341,6 +355,7 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
         throw std::invalid_argument(snap.path + ": is at " + std::to_string(snap.rpm) + " rpm, the run's first snapshot at " +
                                     std::to_string(r.rpm) + " rpm; give each run directory separately");
       acc.add(snap);
+      errors.add(snap);
       if (s == 0) r.first_snapshot_time = snap.time;
       if (snap.steady >= 0) r.steady_snapshots = std::max<std::int64_t>(r.steady_snapshots, 0) + snap.steady;
     }
@@ -351,6 +366,7 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
   r.snapshots = total;
   r.groups = groups;
   r.fields = derive(mean, bins, r.geometry, o);
+  r.errors = errors.finish(r.fields);
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "Bins.hpp"
+#include "FieldErrors.hpp"
 #include "SnapshotReader.hpp"
 
 namespace rheodrum {
@@ -48,6 +49,7 @@ class BinAccumulator {
  public:
   BinAccumulator(const DrumGeometry& g, const HomogeniserOptions& o);
   void add(const SnapshotData& s);
+  void merge(const BinAccumulator& other);  // this pools other's snapshots too (same drum and options)
   std::int64_t snapshots() const { return snapshots_; }
   std::int64_t contacts_processed() const { return contacts_; }
   PrimaryFields primaries() const;
@@ -88,6 +90,7 @@ struct HomogenisedRun {
   std::string case_text, source;
   std::int64_t snapshots = 0, groups = 0, contacts = 0;
   std::int64_t steady_snapshots = -1;  // snapshots the run judged steady (-1: not judged)
+  FieldErrorSummary errors;            // how the *_err fields were estimated (FieldErrors.hpp)
   double first_snapshot_time = NAN;    // [s] of the run's clock (the spin-up ended one interval before)
   FieldSet fields;
 };

@@ -245,6 +245,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "homogenise: %s: %lld snapshots, %lld contacts in %.2f s (%.3g contacts/s)\n", dir.c_str(),
                      static_cast<long long>(r.snapshots), static_cast<long long>(r.contacts), secs,
                      static_cast<double>(r.contacts) / secs);
+        if (r.errors.blocks > 0)
+          std::fprintf(stderr, "homogenise: %s: errors by batch means: autocorrelation time %.3g snapshots, %lld blocks of %lld; "
+                       "smallest I resolved at 2 sigma: %.3g\n", dir.c_str(), r.errors.autocorrelation_snapshots,
+                       static_cast<long long>(r.errors.blocks), static_cast<long long>(r.errors.block_length),
+                       r.errors.smallest_resolved_I);
+        else
+          std::fprintf(stderr, "homogenise: %s: no errors: autocorrelation time %.3g snapshots leaves fewer than 4 blocks of %lld\n",
+                       dir.c_str(), r.errors.autocorrelation_snapshots, static_cast<long long>(r.errors.block_length));
         if (r.steady_snapshots >= 0)
           std::fprintf(stderr, "homogenise: %s: %lld of the %lld snapshots taken when the run judged the flow steady%s\n",
                        dir.c_str(), static_cast<long long>(r.steady_snapshots), static_cast<long long>(r.snapshots),

@@ -58,6 +58,10 @@ TEST(Figures, SmallDrumProducesEveryPromisedFile) {
   }
   EXPECT_NE(json.find("\"daCruz\": {\"parameters\""), std::string::npos) << json;  // 2 parameters: always determined here
   EXPECT_NE(slurp(d + "/muIFits").find("daCruzMuICoeffs"), std::string::npos);
+  // 4 snapshots make fewer than 4 blocks: no statistical errors, so no error-weighted fit.
+  std::string weighted;
+  EXPECT_NE(sh(std::string(COMPARE_EXECUTABLE) + " fit " + d + "/dem.h5 -o " + d + "/w --weight error", &weighted), 0);
+  EXPECT_NE(weighted.find("mu_err"), std::string::npos) << weighted;
 
   ASSERT_EQ(sh("/usr/bin/python3 " + src + "/compare/figures " + d + "/dem.h5 " + d + "/fits.json -o " + d + "/fig", &out), 0)
       << out;

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "Bins.hpp"
+#include "FieldErrors.hpp"
 #include "FieldsWriter.hpp"
 #include "Hdf5File.hpp"
 #include "Homogeniser.hpp"
@@ -362,4 +363,80 @@ TEST(Homogeniser, InSituEqualsPostProcessingAndSurvivesResume) {
       ASSERT_EQ(resumed[k], after[k]) << name << k;
     }
   }
+}
+
+TEST(FieldErrors, AutocorrelationTimeOfKnownSeries) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<double> white(20000), ar(20000);
+  double x = 0;
+  const double phi = 0.8;  // AR(1): tau_int = (1 + phi) / (2 (1 - phi)) = 4.5
+  for (std::size_t k = 0; k < white.size(); ++k) {
+    white[k] = n01(rng);
+    ar[k] = x = phi * x + n01(rng);
+  }
+  EXPECT_NEAR(integrated_autocorrelation_time(white), 0.5, 0.05);
+  EXPECT_NEAR(integrated_autocorrelation_time(ar), 4.5, 0.5);
+  EXPECT_EQ(integrated_autocorrelation_time(std::vector<double>(50, 1.0)), 0.5);
+}
+
+// A uniform shear with random velocity fluctuations, snapshots independent: the batch-means error
+// of each run's pooled I must match the scatter of I over independent runs; identical snapshots
+// give zero error (to round-off); too few snapshots for 4 blocks give none.
+TEST(FieldErrors, BatchMeansErrorMatchesTheScatterOverIndependentRuns) {
+  const double rate = 7.0, noise = 0.02;
+  const Bins bins(2.5 * d, R, Lz);
+  HomogeniserOptions o;
+  o.min_beads = 1;
+  const auto pooled = [&](std::mt19937_64& rng, int snapshots, bool frozen, FieldErrorSummary* summary) {
+    std::normal_distribution<double> dv(0.0, noise);
+    const SnapshotData first = lattice_snapshot(6 * 2.5 * d, [&](double, double y) {
+      return std::array{rate * y + dv(rng), dv(rng), dv(rng)};
+    });
+    BinAccumulator acc(DrumGeometry::of(first), o);
+    FieldErrorEstimator err(DrumGeometry::of(first), o, snapshots);
+    for (int s = 0; s < snapshots; ++s) {
+      const SnapshotData snap = frozen || s == 0 ? first : lattice_snapshot(6 * 2.5 * d, [&](double, double y) {
+        return std::array{rate * y + dv(rng), dv(rng), dv(rng)};
+      });
+      acc.add(snap);
+      err.add(snap);
+    }
+    FieldSet f = derive(acc.primaries(), acc.bins(), DrumGeometry::of(first), o);
+    *summary = err.finish(f);
+    return f;
+  };
+  std::mt19937_64 rng(21);
+  const std::size_t runs = 24;
+  std::vector<std::vector<double>> I(runs);
+  std::vector<double> mean_err(bins.size(), 0.0);
+  FieldErrorSummary sum;
+  for (std::size_t k = 0; k < runs; ++k) {
+    const FieldSet f = pooled(rng, 40, false, &sum);
+    I[k] = f.at("I").data;
+    for (std::size_t b = 0; b < bins.size(); ++b) mean_err[b] += f.at("I_err").data[b] / runs;
+  }
+  // Independent snapshots: tau = 1/2 (its 90th percentile over bins, from 40 snapshots each, a
+  // little above), blocks of 2 snapshots (>= 2 tau).
+  EXPECT_GE(sum.autocorrelation_snapshots, 0.5);
+  EXPECT_LT(sum.autocorrelation_snapshots, 1.0);
+  EXPECT_EQ(sum.blocks, 20);
+  std::size_t checked = 0;
+  double ratio = 0;
+  for (std::size_t b = 0; b < bins.size(); ++b) {
+    if (!(mean_err[b] > 0)) continue;
+    double m = 0, m2 = 0;
+    for (std::size_t k = 0; k < runs; ++k) m += I[k][b] / runs, m2 += I[k][b] * I[k][b] / runs;
+    ratio += mean_err[b] / std::sqrt((m2 - m * m) * runs / (runs - 1));
+    ++checked;
+  }
+  ASSERT_GT(checked, 100u);
+  EXPECT_NEAR(ratio / static_cast<double>(checked), 1.0, 0.15);  // the error estimates the scatter
+
+  const FieldSet frozen = pooled(rng, 40, true, &sum);
+  for (std::size_t b = 0; b < bins.size(); ++b)
+    if (std::isfinite(frozen.at("I_err").data[b])) EXPECT_LT(frozen.at("I_err").data[b], 1e-12 * frozen.at("I").data[b]) << b;
+  const FieldSet few = pooled(rng, 6, false, &sum);
+  EXPECT_EQ(sum.blocks, 0);
+  for (double e : few.at("mu_err").data) EXPECT_TRUE(std::isnan(e));
 }

@@ -1,0 +1,138 @@
+#include "FieldErrors.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "Homogeniser.hpp"
+
+namespace rheodrum {
+
+double integrated_autocorrelation_time(const std::vector<double>& x) {
+  const std::size_t n = x.size();
+  if (n < 4) return 0.5;
+  double mean = 0;
+  for (double v : x) mean += v / static_cast<double>(n);
+  double c0 = 0;
+  for (double v : x) c0 += (v - mean) * (v - mean) / static_cast<double>(n);
+  if (!(c0 > 1e-24 * (mean * mean + 1e-300))) return 0.5;  // constant up to round-off
+  double tau = 0.5;
+  for (std::size_t k = 1; k < n / 2; ++k) {
+    double c = 0;
+    for (std::size_t i = 0; i + k < n; ++i) c += (x[i] - mean) * (x[i + k] - mean);
+    tau += c / static_cast<double>(n - k) / c0;
+    if (static_cast<double>(k) >= 5 * tau) break;
+  }
+  return std::max(tau, 0.5);
+}
+
+namespace {
+constexpr std::size_t max_elementary_blocks = 64, min_blocks = 4;
+
+// The q-quantile (nearest rank) of v.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  const auto k = static_cast<std::ptrdiff_t>(std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size()))));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<std::size_t>(k)];
+}
+}  // namespace
+
+struct FieldErrorEstimator::State {
+  DrumGeometry g;
+  HomogeniserOptions o;
+  Bins bins;
+  std::int64_t per_block = 1;
+  std::vector<BinAccumulator> blocks;             // elementary blocks, in time order
+  std::vector<std::vector<double>> series;        // per field: snapshots × bins of the per-snapshot values
+};
+
+FieldErrorEstimator::FieldErrorEstimator(const DrumGeometry& g, const HomogeniserOptions& o, std::int64_t snapshots)
+    : s_(std::make_unique<State>(State{g, o, Bins(o.bin_size * g.bead_diameter, g.drum_radius, g.length_z), 1, {}, {}})) {
+  s_->per_block = std::max<std::int64_t>(1, (snapshots + static_cast<std::int64_t>(max_elementary_blocks) - 1) /
+                                                static_cast<std::int64_t>(max_elementary_blocks));
+  s_->series.resize(fields_with_errors().size());
+}
+
+FieldErrorEstimator::~FieldErrorEstimator() = default;
+
+void FieldErrorEstimator::add(const SnapshotData& snap) {
+  BinAccumulator one(s_->g, s_->o);
+  one.add(snap);
+  const FieldSet f = derive(one.primaries(), s_->bins, s_->g, s_->o);
+  for (std::size_t q = 0; q < fields_with_errors().size(); ++q) {
+    const auto& d = f.at(fields_with_errors()[q]).data;
+    s_->series[q].insert(s_->series[q].end(), d.begin(), d.end());
+  }
+  if (s_->blocks.empty() || s_->blocks.back().snapshots() == s_->per_block) s_->blocks.emplace_back(s_->g, s_->o);
+  s_->blocks.back().merge(one);
+}
+
+FieldErrorSummary FieldErrorEstimator::finish(FieldSet& fields) const {
+  const std::size_t nb = s_->bins.size();
+  const std::vector<std::string>& names = fields_with_errors();
+  const std::size_t snapshots = s_->series[0].size() / nb;
+  const auto& valid = fields.at("valid").data;
+  FieldErrorSummary sum;
+  // τ: per field, the 90th percentile over the valid bins whose value is finite in every snapshot
+  // (the slow bins, which the study is about, are among the longest correlated).
+  double tau = 0.5;
+  for (std::size_t q = 0; q < names.size(); ++q) {
+    std::vector<double> taus;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (valid[b] != 1) continue;
+      std::vector<double> x(snapshots);
+      bool finite = true;
+      for (std::size_t t = 0; t < snapshots && finite; ++t) finite = std::isfinite(x[t] = s_->series[q][t * nb + b]);
+      if (finite) taus.push_back(integrated_autocorrelation_time(x));
+    }
+    if (!taus.empty()) tau = std::max(tau, quantile(taus, 0.9));
+  }
+  sum.autocorrelation_snapshots = tau;
+  const auto per = static_cast<std::size_t>(s_->per_block);
+  const std::size_t wanted = static_cast<std::size_t>(std::ceil(2 * tau));
+  const std::size_t group = std::max<std::size_t>(1, (wanted + per - 1) / per);  // elementary blocks per block
+  // Only whole elementary blocks of `per` snapshots; a short last one is left out.
+  std::size_t full = s_->blocks.size();
+  if (full > 0 && s_->blocks.back().snapshots() != s_->per_block) --full;
+  const std::size_t n = full / group;
+  sum.block_length = static_cast<std::int64_t>(group * per);
+  std::vector<std::vector<double>> err(names.size(), std::vector<double>(nb, NAN));
+  if (n >= min_blocks) {
+    sum.blocks = static_cast<std::int64_t>(n);
+    std::vector<std::vector<double>> values(names.size(), std::vector<double>(n * nb));  // block-major
+    for (std::size_t k = 0; k < n; ++k) {
+      BinAccumulator block(s_->g, s_->o);
+      for (std::size_t e = k * group; e < (k + 1) * group; ++e) block.merge(s_->blocks[e]);
+      const FieldSet f = derive(block.primaries(), s_->bins, s_->g, s_->o);
+      for (std::size_t q = 0; q < names.size(); ++q) std::copy_n(f.at(names[q]).data.begin(), nb, values[q].begin() + k * nb);
+    }
+    // Only bins with a value in every block: a bin empty in some blocks has no batch-means error.
+    for (std::size_t q = 0; q < names.size(); ++q)
+      for (std::size_t b = 0; b < nb; ++b) {
+        double m = 0;
+        bool finite = true;
+        for (std::size_t k = 0; k < n && finite; ++k) finite = std::isfinite(values[q][k * nb + b]), m += values[q][k * nb + b];
+        if (!finite) continue;
+        m /= static_cast<double>(n);
+        double var = 0;
+        for (std::size_t k = 0; k < n; ++k) var += (values[q][k * nb + b] - m) * (values[q][k * nb + b] - m);
+        err[q][b] = std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
+      }
+  }
+  for (std::size_t q = 0; q < names.size(); ++q) {
+    const Field& of = fields.at(names[q]);
+    Field& e = fields[names[q] + "_err"];
+    e.data = err[q];
+    e.components = 1;
+    e.unit = of.unit;
+    e.description = "statistical error of " + names[q] + " (batch means: standard deviation of the values of " +
+                    std::to_string(n) + " blocks of " + std::to_string(group * per) + " snapshots over sqrt(blocks))";
+  }
+  const auto& I = fields.at("I").data;
+  const auto& I_err = fields.at("I_err").data;
+  for (std::size_t b = 0; b < nb; ++b)
+    if (valid[b] == 1 && I[b] > 2 * I_err[b] && !(I[b] >= sum.smallest_resolved_I)) sum.smallest_resolved_I = I[b];
+  return sum;
+}
+
+}  // namespace rheodrum
