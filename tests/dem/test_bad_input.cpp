@@ -33,6 +33,10 @@ TEST(BadInput, ShippedCasesParse) {
   const CaseConfig big = load_case(test::paper_case_path());
   EXPECT_NEAR(static_cast<double>(big.resolved_bead_count()), 6.5e4, 0.02e4);
   EXPECT_NEAR(static_cast<double>(load_case(test::quick_case_path()).resolved_bead_count()), 10400, 100);
+  // Every speed of each sweep, as `dem sweep` resolves it (spin-up and sampling in revolutions).
+  for (const std::string& path : {test::quick_case_path(), test::paper_case_path()})
+    for (const double rpm : load_case(path).sweep_rpm)
+      EXPECT_NO_THROW(load_case(path, {"drum.rpm=" + std::to_string(rpm)})) << path << " at " << rpm << " rpm";
 }
 
 TEST(BadInput, MalformedToml) {
