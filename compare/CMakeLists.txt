@@ -3,7 +3,7 @@ add_library(rheodrum_compare STATIC src/LeastSquaresFit.cpp src/FrictionFits.cpp
             src/ContinuumCells.cpp src/BinSampling.cpp src/DemRun.cpp src/DrumMetrics.cpp src/ChangePoint.cpp
             src/Comparison.cpp src/CompareOutput.cpp)
 target_include_directories(rheodrum_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/continuum/muI)
-target_link_libraries(rheodrum_compare PUBLIC rheodrum_dem Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(rheodrum_compare PUBLIC rheodrum_data Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
 
 add_executable(compare src/main.cpp)
 target_link_libraries(compare PRIVATE rheodrum_compare CLI11::CLI11)

@@ -5,7 +5,7 @@
 
 #include "Hdf5File.hpp"
 #include "JsonText.hpp"
-#include "SnapshotWriter.hpp"
+#include "FileCommit.hpp"
 
 namespace rheodrum {
 

@@ -14,7 +14,7 @@
 #include "CompareOutput.hpp"
 #include "FrictionFits.hpp"
 #include "Hdf5File.hpp"
-#include "SnapshotWriter.hpp"
+#include "FileCommit.hpp"
 
 using namespace rheodrum;
 

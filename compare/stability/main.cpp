@@ -18,7 +18,7 @@
 #include "Hdf5File.hpp"
 #include "LawCoefficients.hpp"
 #include "LinearisedMuI.hpp"
-#include "SnapshotWriter.hpp"
+#include "FileCommit.hpp"
 
 using namespace rheodrum;
 

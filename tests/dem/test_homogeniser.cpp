@@ -13,6 +13,7 @@
 #include "FieldsWriter.hpp"
 #include "Hdf5File.hpp"
 #include "Homogeniser.hpp"
+#include "SnapshotCapture.hpp"
 #include "LatticeFill.hpp"
 #include "PrincipalAxes.hpp"
 #include "Run.hpp"
@@ -435,7 +436,9 @@ TEST(FieldErrors, BatchMeansErrorMatchesTheScatterOverIndependentRuns) {
 
   const FieldSet frozen = pooled(rng, 40, true, &sum);
   for (std::size_t b = 0; b < bins.size(); ++b)
-    if (std::isfinite(frozen.at("I_err").data[b])) EXPECT_LT(frozen.at("I_err").data[b], 1e-12 * frozen.at("I").data[b]) << b;
+    if (std::isfinite(frozen.at("I_err").data[b])) {
+      EXPECT_LT(frozen.at("I_err").data[b], 1e-12 * frozen.at("I").data[b]) << b;
+    }
   const FieldSet few = pooled(rng, 6, false, &sum);
   EXPECT_EQ(sum.blocks, 0);
   for (double e : few.at("mu_err").data) EXPECT_TRUE(std::isnan(e));

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "Hdf5File.hpp"
-#include "System.hpp"
 
 namespace rheodrum {
 
@@ -40,36 +39,6 @@ SnapshotData read_snapshot(const std::string& path, bool with_contacts) {
     if (rows != m) throw Hdf5Error(path + ": /contacts/force does not match /contacts/pair");
     s.branch = f.read_doubles("/contacts/branch", rows, cols);
     if (rows != m) throw Hdf5Error(path + ": /contacts/branch does not match /contacts/pair");
-  }
-  return s;
-}
-
-SnapshotData capture_snapshot(const System& sys, double rpm) {
-  SnapshotData s;
-  const SystemParameters& p = sys.parameters();
-  const ParticleData& pd = sys.particles();
-  s.path = "step " + std::to_string(sys.step_count());
-  s.time = sys.time();
-  s.rpm = rpm;
-  s.omega = sys.omega();
-  s.bead_diameter = p.bead_diameter;
-  s.bead_density = p.bead_density;
-  s.drum_radius = p.drum_radius;
-  s.length_z = p.length_z;
-  s.gravity = -p.gravity.y;
-  const std::size_t n = pd.size();
-  s.position.resize(3 * n);
-  s.velocity.resize(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 x = pd.position.get(i), v = pd.velocity.get(i);
-    s.position[3 * i] = x.x, s.position[3 * i + 1] = x.y, s.position[3 * i + 2] = x.z;
-    s.velocity[3 * i] = v.x, s.velocity[3 * i + 1] = v.y, s.velocity[3 * i + 2] = v.z;
-  }
-  s.id = pd.id;
-  for (const ContactRecord& c : sys.contacts()) {
-    s.pair.insert(s.pair.end(), {c.i, c.j});
-    s.force.insert(s.force.end(), {c.force.x, c.force.y, c.force.z});
-    s.branch.insert(s.branch.end(), {c.branch.x, c.branch.y, c.branch.z});
   }
   return s;
 }

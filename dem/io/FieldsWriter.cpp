@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "Hdf5File.hpp"
-#include "SnapshotWriter.hpp"
+#include "FileCommit.hpp"
 
 namespace rheodrum {
 

@@ -308,4 +308,14 @@ CaseConfig load_case(const std::string& path, const std::vector<std::string>& ov
   return parse_case(buf.str(), path, overrides);
 }
 
+HomogeniserOptions homogeniser_options(const CaseConfig& c) {
+  HomogeniserOptions o;
+  o.bin_size = c.homogenise_bin;
+  o.kernel = kernel_shape(c.homogenise_kernel);
+  o.regression = c.homogenise_regression == "least-squares" ? Regression::LeastSquares : Regression::PerComponent;
+  o.axial_gradient = c.homogenise_axial_gradient == "regressed" ? AxialGradient::Regressed : AxialGradient::Zero;
+  o.min_beads = c.homogenise_min_beads;
+  return o;
+}
+
 }  // namespace rheodrum

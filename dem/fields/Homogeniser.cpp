@@ -8,7 +8,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "CaseConfig.hpp"
 #include "FieldErrors.hpp"
 #include "PrincipalAxes.hpp"
 
@@ -314,16 +313,6 @@ FieldSet derive(const PrimaryFields& p, const Bins& bins, const DrumGeometry& g,
   for (std::size_t b = 0; b < nb; ++b)
     valid.data[b] = (static_cast<int>(flags.data[b]) & (FewBeads | Edge | NoPressure)) ? 0.0 : 1.0;
   return fs;
-}
-
-HomogeniserOptions homogeniser_options(const CaseConfig& c) {
-  HomogeniserOptions o;
-  o.bin_size = c.homogenise_bin;
-  o.kernel = kernel_shape(c.homogenise_kernel);
-  o.regression = c.homogenise_regression == "least-squares" ? Regression::LeastSquares : Regression::PerComponent;
-  o.axial_gradient = c.homogenise_axial_gradient == "regressed" ? AxialGradient::Regressed : AxialGradient::Zero;
-  o.min_beads = c.homogenise_min_beads;
-  return o;
 }
 
 HomogenisedRun homogenise(const std::vector<std::string>& files, const HomogeniserOptions& o,

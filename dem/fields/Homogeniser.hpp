@@ -95,9 +95,6 @@ struct HomogenisedRun {
   FieldSet fields;
 };
 
-// Options of the in-situ homogeniser from a case's [homogenise] section.
-struct CaseConfig;
-HomogeniserOptions homogeniser_options(const CaseConfig& c);
 
 // Homogenise the given snapshot files of one run with the chosen protocol.
 HomogenisedRun homogenise(const std::vector<std::string>& snapshot_files, const HomogeniserOptions& o,

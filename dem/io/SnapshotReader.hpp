@@ -8,11 +8,13 @@ namespace rheodrum {
 
 struct SnapshotData {
   std::string path;
-  double time = 0, rpm = 0, omega = 0;
+  std::int64_t step = 0;
+  double time = 0, rpm = 0, omega = 0, wall_angle = 0, dt = 0;
   double bead_diameter = 0, bead_density = 0, drum_radius = 0, length_z = 0, gravity = 0;
   std::string case_text;
   int steady = -1;  // the run's steadiness verdict when it was written: 1, 0, or -1 not judged
   std::vector<double> position, velocity;  // N × 3, row-major
+  std::vector<double> angular_velocity;    // N × 3 (what the writer writes; the reader leaves it empty)
   std::vector<std::int64_t> id;            // N: bead id of each row
   std::vector<std::int64_t> pair;          // M × 2 (j = -1: wall)
   std::vector<double> force, branch;       // M × 3
@@ -22,10 +24,6 @@ struct SnapshotData {
 
 // `with_contacts`: also read the contact network (an error if the snapshot has none).
 SnapshotData read_snapshot(const std::string& path, bool with_contacts = true);
-
-// The same data taken from a running system (for in-situ homogenisation).
-class System;
-SnapshotData capture_snapshot(const System& s, double rpm);
 
 // The snapshots of a run directory, in order (snapshots/snapshot_*.h5); an error if none.
 std::vector<std::string> run_snapshots(const std::string& run_dir);

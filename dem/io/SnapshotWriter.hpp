@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "System.hpp"
+#include "SnapshotReader.hpp"
 
 namespace rheodrum {
 
@@ -22,8 +22,9 @@ class SnapshotWriter {
 
   static std::string snapshot_name(std::int64_t index);  // snapshots/snapshot_00001.h5
 
-  // Writes DIR/<relative> atomically and returns its path; `attributes` go on the root too.
-  std::string write(const System& s, const std::string& relative, std::int64_t index,
+  // Writes DIR/<relative> atomically and returns its path; `attributes` go on the root too. The
+  // contacts are written if the info asks for them (the snapshot must then hold them).
+  std::string write(const SnapshotData& s, const std::string& relative, std::int64_t index,
                     const std::vector<std::pair<std::string, double>>& attributes = {}) const;
   // DIR/snapshots.xdmf for snapshots 1..count, snapshot k at time t0 + k·dt_sample.
   void write_xdmf(std::int64_t count, std::size_t particles, double t0, double dt_sample) const;
@@ -32,8 +33,5 @@ class SnapshotWriter {
   std::string dir_;
   SnapshotInfo info_;
 };
-
-// Rename `tmp` to `path` (same directory), so readers never see a half-written file.
-void commit_file(const std::string& tmp, const std::string& path);
 
 }  // namespace rheodrum

@@ -7,7 +7,7 @@
 #include <iterator>
 #include <vector>
 
-#include "SnapshotWriter.hpp"
+#include "FileCommit.hpp"
 
 namespace rheodrum {
 

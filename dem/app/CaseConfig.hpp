@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "Homogeniser.hpp"
 #include "Steadiness.hpp"
 #include "System.hpp"
 
@@ -68,6 +69,10 @@ struct CaseConfig {
   std::int64_t resolved_bead_count() const;
   SystemParameters system_parameters() const;
 };
+
+// Options of the homogeniser (in situ and `dem homogenise` defaults) from a case's [homogenise].
+struct CaseConfig;
+HomogeniserOptions homogeniser_options(const CaseConfig& c);
 
 // Parse and validate. `overrides` are "section.key=value" with a TOML value.
 CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides = {});

@@ -12,9 +12,10 @@
 #include <memory>
 
 #include "Checkpoint.hpp"
+#include "FileCommit.hpp"
 #include "FieldsWriter.hpp"
 #include "Homogeniser.hpp"
-#include "SnapshotReader.hpp"
+#include "SnapshotCapture.hpp"
 #include "LatticeFill.hpp"
 #include "Progress.hpp"
 #include "Steadiness.hpp"
@@ -278,11 +279,14 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
                      {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
           steady_snapshots += v.judged && v.steady;
         }
-        if (c.write_snapshots) {
-          writer.write(s, SnapshotWriter::snapshot_name(index), index, verdict);
-          writer.write_xdmf(index, n, t0, dt_sample);
+        if (c.write_snapshots || fields) {
+          const SnapshotData snap = capture_snapshot(s, c.rpm, c.write_contacts || fields);
+          if (c.write_snapshots) {
+            writer.write(snap, SnapshotWriter::snapshot_name(index), index, verdict);
+            writer.write_xdmf(index, n, t0, dt_sample);
+          }
+          if (fields) fields->add(snap);
         }
-        if (fields) fields->add(capture_snapshot(s, c.rpm));
       }
       if (k % c.checkpoint_interval == 0 && k < ph.total()) checkpoint();
       progress.update(k, s.time(), ph.name(k - 1));
@@ -317,7 +321,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     r.fields = derive(fields->primaries(), fields->bins(), r.geometry, hom);
     write_fields(o.out_dir + "/dem.h5", {r}, hom);
   }
-  writer.write(s, final_file, c.snapshots);
+  writer.write(capture_snapshot(s, c.rpm, c.write_contacts), final_file, c.snapshots);
   progress.finish(s.step_count(), s.time());
   if (judge)
     std::fprintf(log.f, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
