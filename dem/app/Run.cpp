@@ -300,8 +300,8 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     std::fprintf(log.f, "%s\n", e.what());
     throw;
   }
-  // The rate of the stepping: the final outputs below take 40 ms for the quick drum's 10 400
-  // beads, over 1 % of a benchmark's 10 000 steps.
+  // The rate of the stepping, before the final outputs below, which would weigh on a short
+  // benchmark's rate (bench/README.md).
   const double rate = progress.rate(s.step_count());
   // The final state: a checkpoint (for --resume and for the next speed of a sweep), then
   // final.h5, whose presence says the run is complete.

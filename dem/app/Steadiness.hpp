@@ -20,8 +20,8 @@ struct BedMeasures {
 BedMeasures measure_bed(const System& s);
 
 struct SteadinessTolerances {
-  // Above the drifts a steady quick drum shows by chance (≤ 6 %, 0.5 % R, 0.6°), below those of
-  // its spin-up's first revolution (docs/dem-output.md).
+  // Above the drifts a steady drum shows by chance, below those of a spin-up's first revolution
+  // (the quick drum's series: docs/dem-output.md).
   double kinetic = 0.10;     // drift of the kinetic energy over its mean
   double centre = 0.01;      // drift of the centre of mass over the drum radius
   double angle_deg = 1.0;    // drift of the angle of repose

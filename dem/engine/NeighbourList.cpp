@@ -98,9 +98,8 @@ void NeighbourList::order_by_cells(const VecArray& p, std::vector<std::uint32_t>
 
 void NeighbourList::bin_renumbered(const VecArray& p, const std::vector<std::uint32_t>* order) {
   // Renumbered as order_by_cells said, the same positions fill the same cells, now in order:
-  // the cells follow the beads, and the binning need not be done again (a quarter of its cost,
-  // measured: 13–18 against 59–78 µs a build). The same bounding box, to the bit, tells the
-  // positions are those binned.
+  // the cells follow the beads, and the binning need not be done again (bench/README.md). The
+  // same bounding box, to the bit, tells the positions are those binned.
   const bool renumbered = binned_for_order_ && order && *order == cell_members_ && bounding_box(p) == box_;
   binned_for_order_ = false;
   if (!renumbered) return bin(p);

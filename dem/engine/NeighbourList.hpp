@@ -22,8 +22,7 @@ class NeighbourList {
   // order[k]): by the cells of its search, x slowest, then y, then z (periodic). Neighbours then
   // sit near each other in memory, the two threads' halves of the beads are the drum's left and
   // right halves, sharing one face (cells along z first would give each half two periodic faces
-  // to share: measured -11 % at 2 threads, against +15 % for this order), and the build
-  // searches half the cells.
+  // to share; bench/README.md), and the build searches half the cells.
   void order_by_cells(const VecArray& position, std::vector<std::uint32_t>& order);
   // Rebuild the pairs; springs of pairs present before are kept, new pairs start at zero.
   void build(const VecArray& position);

@@ -22,7 +22,7 @@ struct WallForceBuffers {
 // those within reach + skin of it at the list's reference positions (between two builds no
 // bead moves more than skin/2). Only they are looked at, and only their entries of the buffers
 // are written (every step) and read (System::contacts): the others' are left as they are (most
-// beads are far from the wall, and zeroing the buffers for all at each build was serial).
+// beads are far from the wall, and zeroing the buffers of all at each build would be serial work).
 inline void find_beads_near_wall(const VecArray& reference, const DrumWall& wall, double radius, double skin,
                                  std::vector<std::uint32_t>& near, WallForceBuffers& out) {
   const std::size_t n = reference.size();

@@ -31,8 +31,8 @@ inline void cpu_relax() {
 // How many cpu_relax() a thread of a team of `team` spends waiting for another before it gives
 // its core away: about 0.1–1 ms where each thread has a core (far longer than the loops are
 // out of balance), a few where there are more threads than cores (the one waited for may need
-// the core). The number of cores is asked once: omp_get_num_procs() is a system call (1.2 µs
-// here), and a waiting thread that makes it notices its release that much later.
+// the core). The number of cores is asked once: omp_get_num_procs() is a system call, and a
+// waiting thread that makes it notices its release that much later (bench/README.md).
 inline std::uint32_t spin_limit(std::uint32_t team) {
   static const auto cores = static_cast<std::uint32_t>(omp_get_num_procs());
   return team <= cores ? 1u << 14 : 64;

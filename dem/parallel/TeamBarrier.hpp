@@ -1,9 +1,9 @@
 #pragma once
 // A barrier for the threads of one OpenMP team that spins before it sleeps. libgomp's barrier
-// ends with a futex system call every time, slept on or not: 1.1 µs for a team of one and
-// 1.7 µs for two on this project's VM (a loop of empty barriers); this one 1.2 µs for two (the
-// cores' cache-line transfers) and nothing for one. A step waits at one (after the drift), two
-// at the end of an advance. Here the last thread to arrive only stores a new generation; the others spin on it, and go
+// ends with a futex system call every time, slept on or not; this one costs only the cores'
+// cache-line transfers, and nothing for a team of one (bench/README.md has the timings). A
+// step waits at one (after the drift), two at the end of an advance. Here the last thread to
+// arrive only stores a new generation; the others spin on it, and go
 // to sleep (C++20 atomic wait, which costs the waker a system call) only after a spin far
 // longer than the loops between two barriers are out of balance (a short one where there are
 // more threads than cores, so that the others can run).

@@ -1,13 +1,14 @@
 #pragma once
 // Contiguous particle ranges, one per thread, moved step by step towards equal measured time.
-// Static halves by particle count leave one thread idle at the end of each force loop: after
-// the flow, the beads of the upper bed (the fill numbers them last) cost a third more per bead
-// in the skipping pair loop than those of the lower bed, though they have fewer listed pairs;
-// and the loops over every bead (the drift; the gather, which ends an advance) cost the same per
-// bead, so the System keeps one set of ranges for the pair loop and one for those, each
-// balanced on the loops that use it. Dynamic chunks would balance too, but lose the cache
-// affinity of loops that find their particles where the last loop left them (measured: -30 %). Which thread does which particle never changes a result:
-// each pair is computed on its own and each particle sums its forces in a fixed order.
+// Static halves by particle count leave one thread idle at the end of each force loop: in the
+// skipping pair loop a bead's cost depends on where it is (flowing layer, resting bed, the
+// surface's loose beads), not on its number of listed pairs; the loops over every bead (the
+// drift; the gather, which ends an advance) cost the same per bead. So the System keeps one
+// set of ranges for the pair loop and one for those, each balanced on the loops that use it.
+// Not dynamic chunks: they would balance too, but lose the cache affinity of loops that find
+// their particles where the last loop left them (bench/README.md has the measurements). Which
+// thread does which particle never changes a result: each pair is computed on its own and
+// each particle sums its forces in a fixed order.
 #include <algorithm>
 #include <cstddef>
 #include <utility>

@@ -12,6 +12,19 @@ Description
     postProcessing/granularSteadiness/<startTime>/granularSteadiness.dat (time, kinetic
     energy [J/m], centre of mass x y [m], and the window's relative changes, -1 until full).
 
+Usage
+    \table
+        Property       | Description                                        | Required | Default
+        alpha          | the granular phase fraction field                  | no       | alpha.granular
+        rho            | bulk density of the phase [kg/m3]                  | yes      |
+        omega          | drum speed [rad/s]                                 | yes      |
+        window         | trailing window [s]                                | no       | pi/omega
+        tolerance      | relative change allowed over the window            | no       | 0.01
+        lengthScale    | [m]: centre-of-mass changes are relative to it     | yes      |
+        stopWhenSteady | write and end the run once steady                  | no       | false
+    \endtable
+
+    Example:
     \verbatim
     granularSteadiness
     {

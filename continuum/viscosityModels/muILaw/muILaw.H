@@ -11,7 +11,7 @@ Description
     its coefficients.
 
 SourceFiles
-    muILaws.C
+    makeMuILaws.C
 \*---------------------------------------------------------------------------*/
 
 #ifndef muILaw_H

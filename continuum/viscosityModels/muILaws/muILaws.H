@@ -24,7 +24,7 @@ Description
     The laws themselves are continuum/muI/MuILaws.hpp.
 
 SourceFiles
-    muILaws.C
+    makeMuILaws.C
 \*---------------------------------------------------------------------------*/
 
 #ifndef muILaws_H

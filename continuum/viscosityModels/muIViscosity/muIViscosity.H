@@ -10,26 +10,43 @@ Description
     rhoP the particle density. |gammaDot| = strainRate() = sqrt(2)|D|. The law mu(I) is the
     derived class's, from continuum/muI/MuILaws.hpp.
 
-    Entries, in the phase's dictionary:
+Usage
+    Entries of the phase's dictionary (constant/transportProperties):
+    \table
+        Property           | Description                                      | Required | Default
+        transportModel     | JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI | yes      |
+        particleDiameter   | d [m]                                            | yes      |
+        particleDensity    | rhoP [kg/m3]                                     | yes      |
+        rho                | bulk density phi rhoP [kg/m3] (the mixture reads it too) | yes |
+        pMin               | pressure floor [Pa]                              | yes      |
+        nuMax              | the cap [m2/s] (with none, the unavoidable cap)  | yes      |
+        p                  | name of the pressure field (total pressure)      | no       | p
+        pressure           | total: p as it is; granular: p - rhoAmbient gh   | no       | total
+        rhoAmbient         | ambient density [kg/m3], for pressure granular   | for granular | 0
+        interfaceViscosity | mixture: alpha-weighted; granular: cells with alpha >= alphaSmall carry the whole granular viscosity | no | mixture
+        alphaSmall         | for interfaceViscosity granular, in (0, 1]       | no       | 0.1
+        alpha              | name of the phase fraction field                 | no       | alpha.<phase>
+        regularisation     | viscosityCap, minStrainRate or none              | no       | viscosityCap
+        gammaDotMin        | [1/s], for minStrainRate                         | for minStrainRate | 0
+        IMin               | mu is evaluated at max(I, IMin)                  | no       | 1e-6
+        \<Law\>Coeffs     | the law's coefficients (muILaws.H)               | yes      |
+    \endtable
+
+    Example:
     \verbatim
-        particleDiameter  0.003;   // d [m]
-        particleDensity   2500;    // rhoP [kg/m3]
-        rho               1500;    // bulk density phi rhoP [kg/m3] (also read by the mixture)
-        pMin              1;       // pressure floor [Pa]
-        p                 p;       // name of the pressure field (total pressure, Pa)
-        pressure          granular; // total: p as it is | granular: p - rhoAmbient gh, the
-                                   // pressure less the ambient phase's hydrostatic part
-        rhoAmbient        1.2;     // [kg/m3], for pressure granular
-        interfaceViscosity granular; // mixture: the mixture's alpha-weighted viscosity |
-                                   // granular: cells with alpha >= alphaSmall carry the whole
-                                   // granular viscosity (nu = eta/(rho max(alpha, alphaSmall)))
-        alphaSmall        0.1;     // for interfaceViscosity granular
-        regularisation    viscosityCap;   // viscosityCap | minStrainRate | none
-        nuMax             1;       // [m2/s]: the cap (for "none", the unavoidable cap, reported)
-        gammaDotMin       1e-3;    // [1/s], for minStrainRate
-        IMin              1e-6;    // mu is evaluated at max(I, IMin): a law need not hold
-                                   // (log-linear: stay positive) down to I = 0
-        <Law>Coeffs { ... }        // the law's coefficients
+    granular
+    {
+        transportModel     JopMuI;
+        particleDiameter   0.003;
+        particleDensity    2500;
+        rho                1500;
+        pMin               1;
+        nuMax              100;
+        pressure           granular;
+        rhoAmbient         1.2;
+        regularisation     viscosityCap;
+        JopMuICoeffs { mu1 0.38186; mu2 0.64346; I0 0.279; }
+    }
     \endverbatim
 
     The pressure field is not registered when the model is constructed (interFoam creates p

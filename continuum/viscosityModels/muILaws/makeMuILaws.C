@@ -1,5 +1,6 @@
 /*---------------------------------------------------------------------------*\
-    rheodrum: mu(I) viscosity models for OpenFOAM v1912
+    rheodrum: mu(I) viscosity models for OpenFOAM v1912 — the run-time selectable instances
+    of muILaw (muILaws.H), as OpenFOAM's make*.C files make theirs
 \*---------------------------------------------------------------------------*/
 
 #include "muILaws.H"
