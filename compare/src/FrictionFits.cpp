@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -12,25 +13,28 @@
 
 namespace rheodrum {
 
+namespace {
+// A law of MuILaws.hpp as a fit model: its name, its coefficients' names, started from `start`.
+template <class Law>
+FitModel law_model(std::vector<double> start) {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < Law::coefficients; ++k) names.push_back(Law::coefficient(k));
+  return {Law::name(), names, std::move(start), [](double I, const double* p) { return Law::from(p).mu(I); },
+          [](double I, const double* p, double* g) { Law::from(p).gradient(I, g); }};
+}
+}  // namespace
+
 FitModel jop_model() {
   const muI::JopLaw lit = muI::JopLaw::literature();
-  return {"Jop", {"mu1", "mu2", "I0"}, {lit.mu1, lit.mu2, lit.I0},
-          [](double I, const double* p) { return muI::JopLaw{p[0], p[1], p[2]}.mu(I); },
-          [](double I, const double* p, double* g) { muI::JopLaw{p[0], p[1], p[2]}.gradient(I, g); }};
+  return law_model<muI::JopLaw>({lit.mu1, lit.mu2, lit.I0});
 }
 
 FitModel da_cruz_model() {
   const muI::DaCruzLaw lit = muI::DaCruzLaw::literature();
-  return {"daCruz", {"muMin", "b"}, {lit.mu_min, lit.b},
-          [](double I, const double* p) { return muI::DaCruzLaw{p[0], p[1]}.mu(I); },
-          [](double I, const double* p, double* g) { muI::DaCruzLaw{p[0], p[1]}.gradient(I, g); }};
+  return law_model<muI::DaCruzLaw>({lit.mu_min, lit.b});
 }
 
-FitModel log_linear_model() {
-  return {"logLinear", {"c", "d", "e"}, {0.5, 0.02, 0.0},
-          [](double I, const double* p) { return muI::LogLinearLaw{p[0], p[1], p[2]}.mu(I); },
-          [](double I, const double* p, double* g) { muI::LogLinearLaw{p[0], p[1], p[2]}.gradient(I, g); }};
-}
+FitModel log_linear_model() { return law_model<muI::LogLinearLaw>({0.5, 0.02, 0.0}); }
 
 FitModel phi_model() {
   return {"phi", {"phi0", "a"}, {0.6, 0.1}, [](double I, const double* p) { return p[0] - p[1] * I; },
@@ -139,7 +143,23 @@ FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, Fi
 
 namespace {
 std::string num(double v) { return json_number(v); }
-void json_fit(std::ostringstream& o, const LawFit& l) {
+// The fitted law sampled at 200 log-spaced I over the bins' range, for figures (which then need
+// no formula of their own).
+void json_curve(std::ostringstream& o, const LawFit& l, const BinSample& s) {
+  double lo = INFINITY, hi = 0;
+  for (double I : s.I) lo = std::min(lo, I), hi = std::max(hi, I);
+  lo = std::max(lo, 1e-6);
+  o << ", \"curve\": {\"I\": [";
+  std::ostringstream mu;
+  for (int k = 0; k < 200 && hi > lo; ++k) {
+    const double I = lo * std::pow(hi / lo, k / 199.0);
+    o << (k ? ", " : "") << num(I);
+    mu << (k ? ", " : "") << num(l.model.value(I, l.result.value.data()));
+  }
+  o << "], \"value\": [" << mu.str() << "]}";
+}
+
+void json_fit(std::ostringstream& o, const LawFit& l, const BinSample& s) {
   if (!l.ok()) {
     o << "{\"error\": " << json_string(l.error) << ", \"converged\": " << (l.converged ? "null" : "false") << "}";
     return;
@@ -153,7 +173,9 @@ void json_fit(std::ostringstream& o, const LawFit& l) {
   const std::string why = continuum_unusable(l);
   o << "}, \"rmse\": " << num(f.rmse) << ", \"bins\": " << f.points << ", \"converged\": true, \"stopped_by\": "
     << json_string(f.stopped_by) << ", \"iterations\": " << f.iterations
-    << ", \"continuum\": " << (why.empty() ? std::string("\"usable\"") : json_string(why)) << "}";
+    << ", \"continuum\": " << (why.empty() ? std::string("\"usable\"") : json_string(why));
+  json_curve(o, l, s);
+  o << "}";
 }
 }  // namespace
 
@@ -167,11 +189,11 @@ std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weigh
     << ",\n  \"laws\": {\n";
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
     o << "    \"" << r.laws[k].model.name << "\": ";
-    json_fit(o, r.laws[k]);
+    json_fit(o, r.laws[k], r.sample);
     o << (k + 1 < r.laws.size() ? ",\n" : "\n");
   }
   o << "  },\n  \"phi\": ";
-  json_fit(o, r.phi);
+  json_fit(o, r.phi, r.sample);
   o << "\n}\n";
   return o.str();
 }
@@ -213,17 +235,17 @@ std::string openfoam_fragment(const FitReport& r) {
   std::ostringstream o;
   o << "// mu(I) coefficients fitted to the DEM by `compare fit " << r.source << "` (" << r.sample.I.size()
     << " valid bins). #include this file in constant/transportProperties.\n";
-  const char* dict[] = {"JopMuICoeffs", "daCruzMuICoeffs", "logLinearMuICoeffs"};
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
+    const std::string dict = r.laws[k].model.name + "Coeffs";
     if (!r.laws[k].ok()) {
-      o << "// " << dict[k] << ": not fitted (" << r.laws[k].error << ")\n";
+      o << "// " << dict << ": not fitted (" << r.laws[k].error << ")\n";
       continue;
     }
     if (const std::string why = continuum_unusable(r.laws[k]); !why.empty()) {
-      o << "// " << dict[k] << ": fitted (fits.json) but not written: " << why << "\n";
+      o << "// " << dict << ": fitted (fits.json) but not written: " << why << "\n";
       continue;
     }
-    o << dict[k] << "\n{\n";
+    o << dict << "\n{\n";
     const FitModel& m = r.laws[k].model;
     const FitResult& f = r.laws[k].result;
     for (std::size_t q = 0; q < m.parameters.size(); ++q)

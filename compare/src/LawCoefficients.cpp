@@ -9,37 +9,48 @@
 
 namespace rheodrum {
 
-const std::vector<std::string>& coefficient_names(const std::string& law) {
-  static const std::map<std::string, std::vector<std::string>> names = {
-      {"JopMuI", {"mu1", "mu2", "I0"}},
-      {"daCruzMuI", {"muMin", "b"}},
-      {"logLinearMuI", {"c", "d", "e"}},
-      {"BarkerGrayMuI", {"mu1", "mu2", "I0", "muInf", "alpha"}},
-  };
-  static const std::vector<std::string> none;
-  const auto it = names.find(law);
-  return it == names.end() ? none : it->second;
-}
-
 namespace {
 template <class Law>
-RuntimeLaw wrap(const std::string& name, const Law& law) {
-  return {name, [law](double I) { return law.mu(I); }, [law](double I) { return muI::nu(law, I); },
+RuntimeLaw wrap(const Law& law) {
+  return {Law::name(), [law](double I) { return law.mu(I); }, [law](double I) { return muI::nu(law, I); },
           [law](double I) { return muI::wellposedness(law, I); }};
+}
+
+// What compare needs of each law a continuum runs, from the law's own definition.
+struct KnownLaw {
+  std::vector<std::string> coefficients;
+  std::function<RuntimeLaw(const double*)> make;
+};
+template <class Law>
+std::pair<const std::string, KnownLaw> known() {
+  KnownLaw k;
+  for (std::size_t q = 0; q < Law::coefficients; ++q) k.coefficients.push_back(Law::coefficient(q));
+  k.make = [](const double* c) { return wrap(Law::from(c)); };
+  return {Law::name(), k};
+}
+const std::map<std::string, KnownLaw>& known_laws() {
+  static const std::map<std::string, KnownLaw> laws = {known<muI::JopLaw>(), known<muI::DaCruzLaw>(),
+                                                       known<muI::LogLinearLaw>(), known<muI::BarkerGrayLaw>()};
+  return laws;
 }
 }  // namespace
 
+const std::vector<std::string>& coefficient_names(const std::string& law) {
+  static const std::vector<std::string> none;
+  const auto it = known_laws().find(law);
+  return it == known_laws().end() ? none : it->second.coefficients;
+}
+
 RuntimeLaw make_law(const std::string& law, const Coefficients& c) {
-  if (coefficient_names(law).empty()) throw std::runtime_error("unknown friction law '" + law + "'");
-  auto at = [&](const std::string& k) {
-    const auto it = c.find(k);
-    if (it == c.end()) throw std::runtime_error(law + "Coeffs: no entry '" + k + "'");
-    return it->second;
-  };
-  if (law == "JopMuI") return wrap(law, muI::JopLaw{at("mu1"), at("mu2"), at("I0")});
-  if (law == "daCruzMuI") return wrap(law, muI::DaCruzLaw{at("muMin"), at("b")});
-  if (law == "logLinearMuI") return wrap(law, muI::LogLinearLaw{at("c"), at("d"), at("e")});
-  return wrap(law, muI::BarkerGrayLaw::make(at("mu1"), at("mu2"), at("I0"), at("muInf"), at("alpha")));
+  const auto it = known_laws().find(law);
+  if (it == known_laws().end()) throw std::runtime_error("unknown friction law '" + law + "'");
+  std::vector<double> values;
+  for (const std::string& k : it->second.coefficients) {
+    const auto v = c.find(k);
+    if (v == c.end()) throw std::runtime_error(law + "Coeffs: no entry '" + k + "'");
+    values.push_back(v->second);
+  }
+  return it->second.make(values.data());
 }
 
 std::map<std::string, Coefficients> read_coefficient_file(const std::string& path) {

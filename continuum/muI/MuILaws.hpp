@@ -3,7 +3,13 @@
 // The friction laws μ(I) of SPEC §4, their derivatives and ν = I μ'(I) / μ(I). Header-only and
 // OpenFOAM-free: the one place this mathematics lives, for the fits (compare/) and the OpenFOAM
 // viscosity models (continuum/). C++11, because OpenFOAM v1912's wmake rules compile with it.
+//
+// Each law that a continuum can run (JopLaw, DaCruzLaw, LogLinearLaw, BarkerGrayLaw) carries its
+// one name — the OpenFOAM model's TypeName, its <name>Coeffs dictionary, fits.json's key — its
+// coefficients' names, and its construction from them in that order (`from`); the OpenFOAM
+// models, the coefficient files, `compare` and `compare fit` all derive from these.
 #include <cmath>
+#include <cstddef>
 
 namespace rheodrum {
 namespace muI {
@@ -11,6 +17,16 @@ namespace muI {
 // Jop et al. (2006): μ = μ₁ + (μ₂ − μ₁) / (I₀/I + 1).
 struct JopLaw {
   double mu1, mu2, I0;
+  static const char* name() { return "JopMuI"; }
+  static const std::size_t coefficients = 3;
+  static const char* coefficient(std::size_t k) {
+    static const char* const n[coefficients] = {"mu1", "mu2", "I0"};
+    return n[k];
+  }
+  static JopLaw from(const double* c) {
+    JopLaw l = {c[0], c[1], c[2]};
+    return l;
+  }
   double mu(double I) const { return mu1 + (mu2 - mu1) / (I0 / I + 1.0); }
   double dmu_dI(double I) const { return (mu2 - mu1) * I0 / ((I0 + I) * (I0 + I)); }
   // ∂μ/∂(μ₁, μ₂, I₀), for fitting.
@@ -30,6 +46,16 @@ struct JopLaw {
 // da Cruz et al. (2005): μ = μ_min + b I.
 struct DaCruzLaw {
   double mu_min, b;
+  static const char* name() { return "daCruzMuI"; }
+  static const std::size_t coefficients = 2;
+  static const char* coefficient(std::size_t k) {
+    static const char* const n[coefficients] = {"muMin", "b"};
+    return n[k];
+  }
+  static DaCruzLaw from(const double* c) {
+    DaCruzLaw l = {c[0], c[1]};
+    return l;
+  }
   double mu(double I) const { return mu_min + b * I; }
   double dmu_dI(double) const { return b; }
   void gradient(double I, double g[2]) const {
@@ -45,6 +71,16 @@ struct DaCruzLaw {
 // Log-linear: μ = c + d ln I + e I (natural log).
 struct LogLinearLaw {
   double c, d, e;
+  static const char* name() { return "logLinearMuI"; }
+  static const std::size_t coefficients = 3;
+  static const char* coefficient(std::size_t k) {
+    static const char* const n[coefficients] = {"c", "d", "e"};
+    return n[k];
+  }
+  static LogLinearLaw from(const double* v) {
+    LogLinearLaw l = {v[0], v[1], v[2]};
+    return l;
+  }
   double mu(double I) const { return c + d * std::log(I) + e * I; }
   double dmu_dI(double I) const { return d / I + e; }
   void gradient(double I, double g[3]) const {
@@ -171,6 +207,13 @@ struct BarkerGrayLaw {
   JopInfinityLaw upper;
   double alpha, I1N, A_minus;
 
+  static const char* name() { return "BarkerGrayMuI"; }
+  static const std::size_t coefficients = 5;
+  static const char* coefficient(std::size_t k) {
+    static const char* const n[coefficients] = {"mu1", "mu2", "I0", "muInf", "alpha"};
+    return n[k];
+  }
+  static BarkerGrayLaw from(const double* c) { return make(c[0], c[1], c[2], c[3], c[4]); }
   static BarkerGrayLaw make(double mu1, double mu2, double I0, double mu_inf = 0.05, double alpha = 1.9) {
     const JopInfinityLaw up = {mu1, mu2, I0, mu_inf};
     const double i1 = wellposed_window(up).low;

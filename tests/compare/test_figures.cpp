@@ -49,14 +49,14 @@ TEST(Figures, SmallDrumProducesEveryPromisedFile) {
   ASSERT_EQ(sh(std::string(COMPARE_EXECUTABLE) + " fit " + d + "/dem.h5 -o " + d, &out), 0) << out;
   const std::string json = slurp(d + "/fits.json");
   bool any_not_fitted = false;
-  for (const std::string law : {"Jop", "daCruz", "logLinear"}) {
+  for (const std::string law : {"JopMuI", "daCruzMuI", "logLinearMuI"}) {
     const bool fitted = json.find("\"" + law + "\": {\"parameters\"") != std::string::npos;
     const bool refused = json.find("\"" + law + "\": {\"error\"") != std::string::npos;
     EXPECT_NE(fitted, refused) << law << " must be either fitted or reported:\n" << json;
     EXPECT_EQ(refused, out.find(law + ": not fitted") != std::string::npos) << law << ":\n" << out;
     any_not_fitted = any_not_fitted || refused;
   }
-  EXPECT_NE(json.find("\"daCruz\": {\"parameters\""), std::string::npos) << json;  // 2 parameters: always determined here
+  EXPECT_NE(json.find("\"daCruzMuI\": {\"parameters\""), std::string::npos) << json;  // 2 parameters: always determined here
   EXPECT_NE(slurp(d + "/muIFits").find("daCruzMuICoeffs"), std::string::npos);
   // 4 snapshots make fewer than 4 blocks: no statistical errors, so no error-weighted fit.
   std::string weighted;

@@ -100,7 +100,7 @@ TEST(Fits, AFitThatDoesNotConvergeIsReportedAsNotConverged) {
   EXPECT_FALSE(stopped.converged);
   EXPECT_NE(stopped.error.find("not converged"), std::string::npos) << stopped.error;
   const std::string json = fits_json(r, {}, FitWeight::None);
-  EXPECT_NE(json.find("\"Jop\": {\"error\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"JopMuI\": {\"error\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"converged\": false"), std::string::npos) << json;
   EXPECT_EQ(openfoam_fragment(r).find("JopMuICoeffs\n{"), std::string::npos) << openfoam_fragment(r);
   EXPECT_NE(openfoam_fragment(r).find("logLinearMuICoeffs\n{"), std::string::npos) << openfoam_fragment(r);

@@ -45,6 +45,8 @@ protected:
 
 public:
 
+    typedef typename Traits::law lawType;
+
     //- Runtime type information (the name is the law's, given where it is registered)
     TypeName("muILaw");
 

@@ -6,9 +6,13 @@
 #include "muILaws.H"
 #include "addToRunTimeSelectionTable.H"
 
-#define makeMuILaw(Law)                                                        \
-    defineTemplateTypeNameAndDebugWithName(Law, #Law, 0);                      \
-    addToRunTimeSelectionTable(viscosityModel, Law, dictionary)
+// The model's name is the law's (MuILaws.hpp).
+#define makeMuILaw(Model)                                                      \
+    defineTemplateTypeNameAndDebugWithName                                     \
+    (                                                                          \
+        Model, ::Foam::viscosityModels::Model::lawType::name(), 0              \
+    );                                                                         \
+    addToRunTimeSelectionTable(viscosityModel, Model, dictionary)
 
 namespace Foam
 {

@@ -38,50 +38,27 @@ namespace Foam
 namespace viscosityModels
 {
 
-struct JopMuITraits
+// A law of MuILaws.hpp read from its <name>Coeffs dictionary: its coefficients by their names,
+// in the law's order.
+template<class Law>
+struct muILawTraits
 {
-    typedef rheodrum::muI::JopLaw law;
+    typedef Law law;
     static law read(const dictionary& d)
     {
-        return law{d.get<scalar>("mu1"), d.get<scalar>("mu2"), d.get<scalar>("I0")};
+        double c[Law::coefficients];
+        for (std::size_t k = 0; k < Law::coefficients; ++k)
+        {
+            c[k] = d.get<scalar>(Law::coefficient(k));
+        }
+        return Law::from(c);
     }
 };
 
-struct daCruzMuITraits
-{
-    typedef rheodrum::muI::DaCruzLaw law;
-    static law read(const dictionary& d)
-    {
-        return law{d.get<scalar>("muMin"), d.get<scalar>("b")};
-    }
-};
-
-struct logLinearMuITraits
-{
-    typedef rheodrum::muI::LogLinearLaw law;
-    static law read(const dictionary& d)
-    {
-        return law{d.get<scalar>("c"), d.get<scalar>("d"), d.get<scalar>("e")};
-    }
-};
-
-struct BarkerGrayMuITraits
-{
-    typedef rheodrum::muI::BarkerGrayLaw law;
-    static law read(const dictionary& d)
-    {
-        return law::make
-        (
-            d.get<scalar>("mu1"), d.get<scalar>("mu2"), d.get<scalar>("I0"),
-            d.get<scalar>("muInf"), d.get<scalar>("alpha")
-        );
-    }
-};
-
-typedef muILaw<JopMuITraits> JopMuI;
-typedef muILaw<daCruzMuITraits> daCruzMuI;
-typedef muILaw<logLinearMuITraits> logLinearMuI;
-typedef muILaw<BarkerGrayMuITraits> BarkerGrayMuI;
+typedef muILaw<muILawTraits<rheodrum::muI::JopLaw> > JopMuI;
+typedef muILaw<muILawTraits<rheodrum::muI::DaCruzLaw> > daCruzMuI;
+typedef muILaw<muILawTraits<rheodrum::muI::LogLinearLaw> > logLinearMuI;
+typedef muILaw<muILawTraits<rheodrum::muI::BarkerGrayLaw> > BarkerGrayMuI;
 
 } // End namespace viscosityModels
 } // End namespace Foam
