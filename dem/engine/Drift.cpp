@@ -2,6 +2,7 @@
 
 #include "NeighbourList.hpp"
 #include "Simd.hpp"
+#include "VelocityVerlet.hpp"
 
 namespace rheodrum {
 
@@ -26,15 +27,16 @@ __attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, c
   std::int64_t beyond = 0, bad = 0;
 #pragma GCC ivdep
   for (std::size_t i = begin; i < end; ++i) {
+    using velocity_verlet::kick;
     double ux, uy, uz, ox, oy, oz;
-    if constexpr (Pending) {
+    if constexpr (Pending) {  // the last step's second half kick (stage 4), then this one's first
       const double gx = g.x + pf[i].x, gy = g.y + pf[i].y, gz = g.z + pf[i].z;
       const double sx = pt[i].x, sy = pt[i].y, sz = pt[i].z;
-      ux = (vx[i] + hm * gx) + hm * gx, uy = (vy[i] + hm * gy) + hm * gy, uz = (vz[i] + hm * gz) + hm * gz;
-      ox = (wx[i] + hI * sx) + hI * sx, oy = (wy[i] + hI * sy) + hI * sy, oz = (wz[i] + hI * sz) + hI * sz;
+      ux = kick(kick(vx[i], hm, gx), hm, gx), uy = kick(kick(vy[i], hm, gy), hm, gy), uz = kick(kick(vz[i], hm, gz), hm, gz);
+      ox = kick(kick(wx[i], hI, sx), hI, sx), oy = kick(kick(wy[i], hI, sy), hI, sy), oz = kick(kick(wz[i], hI, sz), hI, sz);
     } else {
-      ux = vx[i] + hm * fx[i], uy = vy[i] + hm * fy[i], uz = vz[i] + hm * fz[i];
-      ox = wx[i] + hI * tx[i], oy = wy[i] + hI * ty[i], oz = wz[i] + hI * tz[i];
+      ux = kick(vx[i], hm, fx[i]), uy = kick(vy[i], hm, fy[i]), uz = kick(vz[i], hm, fz[i]);
+      ox = kick(wx[i], hI, tx[i]), oy = kick(wy[i], hI, ty[i]), oz = kick(wz[i], hI, tz[i]);
     }
     vx[i] = ux;
     vy[i] = uy;
@@ -42,10 +44,8 @@ __attribute__((always_inline)) inline DriftCounts drift_loop(ParticleData& pd, c
     wx[i] = ox;
     wy[i] = oy;
     wz[i] = oz;
-    const double px = x[i] + dt * ux, py = y[i] + dt * uy;
-    double pz = z[i] + dt * uz;
-    pz = pz >= lz ? pz - lz : pz;
-    pz = pz < 0 ? pz + lz : pz;
+    const double px = velocity_verlet::drift(x[i], dt, ux), py = velocity_verlet::drift(y[i], dt, uy);
+    const double pz = velocity_verlet::wrap_axial(velocity_verlet::drift(z[i], dt, uz), lz);
     x[i] = px;
     y[i] = py;
     z[i] = pz;

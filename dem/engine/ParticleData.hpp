@@ -49,9 +49,8 @@ struct ParticleData {
   std::size_t size() const { return position.size(); }
   // Bead k takes the position, velocity, spin and id of bead order[k], written into spare,
   // whose arrays are then swapped in (spare keeps the old ones: no allocation per call), in one
-  // parallel loop over k (it was serial, array by array: a tenth of a rebuild). Force and
-  // torque are left as they were, no longer any bead's: for a renumbering that a force
-  // computation follows (they were a third of the work, and cold in cache).
+  // parallel loop over k (bench/README.md). Force and torque are left as they were, no longer
+  // any bead's: for a renumbering that a force computation follows, which overwrites them.
   void renumber_for_new_forces(const std::vector<std::uint32_t>& order, ParticleData& spare) {
     const std::size_t n = order.size();
     const auto from = state(), to = spare.state();

@@ -1,6 +1,7 @@
 #include "System.hpp"
 
 #include "Drift.hpp"
+#include "VelocityVerlet.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -107,9 +108,11 @@ void System::gather(bool kick) {
     const Vec3 t = pt[i];
     pd_.force.set(i, f);
     pd_.torque.set(i, t);
-    if (kick) {  // the second half kick of velocity Verlet, fused to save a pass
-      pd_.velocity.set(i, pd_.velocity.get(i) + half_dt_m * f);
-      pd_.angular_velocity.set(i, pd_.angular_velocity.get(i) + half_dt_I * t);
+    if (kick) {  // stage 4 of velocity Verlet (VelocityVerlet.hpp), fused to save a pass
+      using velocity_verlet::kick;
+      const Vec3 v = pd_.velocity.get(i), w = pd_.angular_velocity.get(i);
+      pd_.velocity.set(i, {kick(v.x, half_dt_m, f.x), kick(v.y, half_dt_m, f.y), kick(v.z, half_dt_m, f.z)});
+      pd_.angular_velocity.set(i, {kick(w.x, half_dt_I, t.x), kick(w.y, half_dt_I, t.y), kick(w.z, half_dt_I, t.z)});
     }
   }
   particle_ranges_.record(omp_get_wtime() - started);

@@ -9,6 +9,7 @@
 #include "LatticeFill.hpp"
 #include "System.hpp"
 #include "TestSupport.hpp"
+#include "VelocityVerlet.hpp"
 
 namespace rheodrum {
 namespace {
@@ -49,6 +50,42 @@ TEST(Advance, ManyStepsAtOnceGiveTheBitsOfSingleSteps) {
   EXPECT_TRUE(same_bits(one.neighbours().springs(), many.neighbours().springs()));
   EXPECT_TRUE(same_bits(one.wall_springs(), many.wall_springs()));
   EXPECT_EQ(one.energies().total(), many.energies().total());
+}
+
+// Beads in free flight, spinning, in a turning drum (weight only, no contact): the engine's fused
+// step, single steps and advances alike, gives the very bits of velocity Verlet stage by stage.
+TEST(Advance, TheEngineIsVelocityVerletToTheBit) {
+  const CaseConfig c = test::tiny_case();
+  SystemParameters p = c.system_parameters();
+  System s(p);
+  ParticleData& pd = s.particles();
+  pd.resize(3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double k = static_cast<double>(i);
+    pd.position.set(i, Vec3{-0.006 + 0.006 * k, 0.004 * k - 0.004, 0.3 * p.length_z + 0.2 * k * p.length_z});
+    pd.velocity.set(i, Vec3{0.05 - 0.04 * k, 0.03 * k, 0.07 - 0.05 * k});
+    pd.angular_velocity.set(i, Vec3{10 * k, -5.0, 3 + k});
+    pd.id[i] = static_cast<std::int64_t>(i);
+  }
+  s.set_omega(c.omega());
+  s.initialise(true);
+  ParticleData ref = s.particles();
+  const velocity_verlet::Constants k{p.dt, 0.5 * p.dt / p.bead_mass(), 0.5 * p.dt / p.bead_inertia(), p.length_z};
+  const Vec3 weight = p.bead_weight();
+  const auto weight_only = [&](ParticleData& d) {
+    for (std::size_t i = 0; i < d.size(); ++i) d.force.set(i, weight), d.torque.set(i, Vec3{});
+  };
+  int steps = 0;
+  for (const int run : {1, 1, 5, 40, 300}) {
+    if (run == 1) s.step(); else s.advance(run);
+    for (int q = 0; q < run; ++q) velocity_verlet::step(ref, k, weight_only);
+    steps += run;
+    ASSERT_EQ(s.step_count(), steps);
+    EXPECT_TRUE(test::same_bits(s.particles().position, ref.position)) << steps;
+    EXPECT_TRUE(test::same_bits(s.particles().velocity, ref.velocity)) << steps;
+    EXPECT_TRUE(test::same_bits(s.particles().angular_velocity, ref.angular_velocity)) << steps;
+  }
+  EXPECT_EQ(s.contacts().size(), 0u) << "the beads must fly free";
 }
 
 }  // namespace
