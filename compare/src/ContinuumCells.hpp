@@ -1,6 +1,6 @@
 #pragma once
 // A continuum drum case as `compare` sees it: each cell's cross-section polygon and axial extent,
-// and its time-averaged granular fields, as exported by compare/python/foam_cells.py.
+// and its time-averaged granular fields, as exported by python/rheodrum/foam_cells.py.
 #include <map>
 #include <string>
 #include <vector>

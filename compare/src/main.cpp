@@ -55,10 +55,10 @@ struct CompareArgs {
   CompareOptions options;
 };
 
-// A continuum case exported by compare/python/foam_cells.py (VTK's OpenFOAM reader) and read back.
+// A continuum case exported by python/rheodrum/foam_cells.py (VTK's OpenFOAM reader) and read back.
 ContinuumCells export_case(const std::string& dir, const std::string& cells_h5, int times) {
   if (!std::filesystem::is_directory(dir)) throw std::runtime_error(dir + ": not a directory (an OpenFOAM case)");
-  run_program({std::string(RHEODRUM_COMPARE_PYTHON_DIR) + "/foam_cells.py", dir, "-o", cells_h5, "--times",
+  run_program({std::string(RHEODRUM_PYTHON_PACKAGE_DIR) + "/foam_cells.py", dir, "-o", cells_h5, "--times",
                std::to_string(times)});
   return read_continuum_cells(cells_h5);
 }
