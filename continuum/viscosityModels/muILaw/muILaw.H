@@ -7,11 +7,11 @@ Class
 Description
     A mu(I) viscosity model for one friction law: muIViscosity with the law's coefficients
     read from <TypeName>Coeffs. Each law (JopMuI, daCruzMuI, logLinearMuI, BarkerGrayMuI; see
-    muILaws.H) is an instance whose Traits name the law of continuum/muI/MuILaws.hpp and read
+    muIModels.H) is an instance whose Traits name the law of continuum/muI/MuILaws.hpp and read
     its coefficients.
 
 SourceFiles
-    makeMuILaws.C
+    makeMuIModels.C
 \*---------------------------------------------------------------------------*/
 
 #ifndef muILaw_H

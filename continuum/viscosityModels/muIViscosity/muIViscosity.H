@@ -29,7 +29,7 @@ Usage
         regularisation     | viscosityCap, minStrainRate or none              | no       | viscosityCap
         gammaDotMin        | [1/s], for minStrainRate                         | for minStrainRate | 0
         IMin               | mu is evaluated at max(I, IMin)                  | no       | 1e-6
-        \<Law\>Coeffs     | the law's coefficients (muILaws.H)               | yes      |
+        \<Law\>Coeffs     | the law's coefficients (muIModels.H)               | yes      |
     \endtable
 
     Example:

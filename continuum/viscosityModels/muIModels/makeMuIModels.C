@@ -1,9 +1,9 @@
 /*---------------------------------------------------------------------------*\
     rheodrum: mu(I) viscosity models for OpenFOAM v1912 — the run-time selectable instances
-    of muILaw (muILaws.H), as OpenFOAM's make*.C files make theirs
+    of muILaw (muIModels.H), as OpenFOAM's make*.C files make theirs
 \*---------------------------------------------------------------------------*/
 
-#include "muILaws.H"
+#include "muIModels.H"
 #include "addToRunTimeSelectionTable.H"
 
 // The model's name is the law's (MuILaws.hpp).

@@ -24,11 +24,11 @@ Description
     The laws themselves are continuum/muI/MuILaws.hpp.
 
 SourceFiles
-    makeMuILaws.C
+    makeMuIModels.C
 \*---------------------------------------------------------------------------*/
 
-#ifndef muILaws_H
-#define muILaws_H
+#ifndef muIModels_H
+#define muIModels_H
 
 #include "muILaw.H"
 #include "MuILaws.hpp"
