@@ -26,16 +26,18 @@ class Progress {
   double rate(std::int64_t step) const;
 
  private:
-  void maybe_print(std::int64_t step, double sim_time, const std::string& phase);
-  std::string line(std::int64_t step, double sim_time, const std::string& phase) const;
-
   using clock = std::chrono::steady_clock;
+  void maybe_print(std::int64_t step, double sim_time, const std::string& phase);
+  // The line, with the rate since `since` (the last line to the same place) beside the mean.
+  std::string line(std::int64_t step, double sim_time, const std::string& phase, std::int64_t since_step,
+                   clock::time_point since) const;
+
   std::int64_t total_;
   std::size_t particles_;
   bool quiet_, tty_;
   std::FILE* log_;
   clock::time_point start_, last_print_, last_log_;
-  std::int64_t first_step_ = -1;
+  std::int64_t first_step_ = -1, last_print_step_ = -1, last_log_step_ = -1;
 };
 
 std::string format_duration(double seconds);
