@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   drumc->add_option("case", drum_case, "OpenFOAM drum case directory")->required();
   drumc->add_option("--times", drum_times, "Average over the last N write times")->check(CLI::PositiveNumber)->capture_default_str();
   drumc->add_option("--bin", drum_bin, "Bin size in bead diameters")->check(CLI::Range(0.5, 20.0))->capture_default_str();
-  drumc->add_option("--fields", drum_fields, "Also write the fields on the bins (alpha, U, I, regularised) to this HDF5 file");
+  drumc->add_option("--fields", drum_fields, "Also write the fields on the bins (alpha, U, p, I, regularised, C, posedness) to this HDF5 file");
   // Only the first argument names a subcommand: a case directory called fit or drum is a case.
   const std::string first = argc > 1 ? argv[1] : "";
   if (first != "fit" && first != "drum") {

@@ -266,10 +266,9 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
     if (r.has("run.sample_interval"))
       r.fail("run.sample_revolutions", "and run.sample_interval both given: give one (the interval follows from the "
                                        "other; run.sample_revolutions = 0 turns it off)");
-    const double revs = sample_revs;
     if (!(c.rpm > 0)) r.fail("run.sample_revolutions", "needs drum.rpm > 0");
     if (c.snapshots < 1) r.fail("run.snapshots", "must be >= 1 with run.sample_revolutions");
-    c.sample_interval = std::max<std::int64_t>(1, std::llround(revs * period / static_cast<double>(c.snapshots) / c.dt));
+    c.sample_interval = std::max<std::int64_t>(1, std::llround(sample_revs * period / static_cast<double>(c.snapshots) / c.dt));
   } else {
     c.sample_interval = r.integer("run.sample_interval", 1);
   }

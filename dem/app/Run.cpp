@@ -209,7 +209,6 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   std::fflush(log.f);
 
   SnapshotWriter writer(o.out_dir, {c.rpm, c.source, c.write_contacts});
-  const double t0 = static_cast<double>(ph.sampling_start()) * c.dt;
   const double dt_sample = static_cast<double>(c.sample_interval) * c.dt;
   Progress progress(ph.total(), n, o.quiet, log.f);
   const std::int64_t first = s.step_count();
@@ -283,7 +282,8 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
           const SnapshotData snap = capture_snapshot(s, c.rpm, c.write_contacts || fields);
           if (c.write_snapshots) {
             writer.write(snap, SnapshotWriter::snapshot_name(index), index, verdict);
-            writer.write_xdmf(index, n, t0, dt_sample);
+            // (sampling_start is known only now when the spin-up lasted until steady)
+            writer.write_xdmf(index, n, static_cast<double>(ph.sampling_start()) * c.dt, dt_sample);
           }
           if (fields) fields->add(snap);
         }

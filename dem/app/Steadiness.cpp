@@ -61,13 +61,10 @@ void SteadinessJudge::judge() {
     return std::pair{mean, sty / stt * half};
   };
   const auto [ke, dke] = drift(&BedMeasures::kinetic);
-  const auto [cx, dcx] = drift(&BedMeasures::com_x);
-  const auto [cy, dcy] = drift(&BedMeasures::com_y);
   const auto [angle, dangle] = drift(&BedMeasures::angle_deg);
-  (void)cx, (void)cy;
   verdict_.judged = true;
   verdict_.kinetic_drift = std::abs(dke) / ke;
-  verdict_.centre_drift = std::hypot(dcx, dcy) / radius_;
+  verdict_.centre_drift = std::hypot(drift(&BedMeasures::com_x).second, drift(&BedMeasures::com_y).second) / radius_;
   verdict_.angle_drift_deg = std::abs(dangle);
   verdict_.angle_deg = angle;
   verdict_.steady = verdict_.kinetic_drift <= tol_.kinetic && verdict_.centre_drift <= tol_.centre &&

@@ -79,7 +79,7 @@ def bin_fields(work, times=4, name="fields.h5"):
     subprocess.run([os.path.join(ROOT, "build/compare/compare"), "drum", work, "--times", str(times), "--fields", path],
                    check=True, capture_output=True)
     with h5py.File(path, "r") as f:
-        out = {k: f[k][:] for k in ("alpha", "U", "I", "regularised", "C")}
+        out = {k: f[k][:] for k in ("alpha", "U", "I", "regularised", "posedness")}
         out.update({k: float(v) for k, v in f.attrs.items() if k not in ("format", "case", "law")})
         xe, ye = f["grid/x_edges"][:].ravel(), f["grid/y_edges"][:].ravel()
     out["x"], out["y"] = np.meshgrid(0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1]))

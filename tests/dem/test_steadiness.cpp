@@ -101,12 +101,29 @@ TEST(Steadiness, SpinUpAndSamplingInRevolutions) {
 }
 
 // A tiny, fast-turning drum (600 rpm: half a revolution in 10 000 steps) whose spin-up lasts
-// until steady, at most 3 revolutions; in-situ fields. Stopped during the spin-up and resumed, it
-// ends in the bytes of the uninterrupted run.
+// until steady, at most 3 revolutions; in-situ fields. Its 324 beads never settle into the
+// default tolerances (the spin-up ends at its limit, not steady); with wide ones it is steady at
+// the first verdict after the minimum spin-up, so sampling starts early. Stopped during the
+// spin-up and resumed, that run ends in the bytes of the uninterrupted one.
+TEST(Steadiness, SpinUpAtItsLimitWhenNeverSteady) {
+  const std::string base = test::scratch_dir("steadiness-limit");
+  const auto r = test::run_dem("run " + test::quick_case_path() + " --out " + base + "/run --quiet --threads 1" +
+                               test::tiny_set_flags({"drum.rpm=600.0", "run.spinup_revolutions=1",
+                                                     "run.spinup_until_steady=true", "run.spinup_max_revolutions=3"}));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string log = test::read_file(base + "/run/log.txt");
+  EXPECT_NE(log.find("NOT steady by the spin-up's limit"), std::string::npos) << log;
+  const auto ends = log.find("spin-up ends after");
+  ASSERT_NE(ends, std::string::npos) << log;
+  EXPECT_NEAR(std::atof(log.c_str() + log.find('(', ends) + 1), 3.0, 0.02);
+}
+
 TEST(Steadiness, SpinUpUntilSteadyIsLoggedRecordedAndResumable) {
   const std::string base = test::scratch_dir("steadiness");
   const std::string flags = test::tiny_set_flags({"drum.rpm=600.0", "run.spinup_revolutions=1", "run.spinup_until_steady=true",
-                                                  "run.spinup_max_revolutions=3", "homogenise.in_situ=true"});
+                                                  "run.spinup_max_revolutions=3", "homogenise.in_situ=true",
+                                                  "run.steady_tolerance_kinetic=10.0", "run.steady_tolerance_centre=10.0",
+                                                  "run.steady_tolerance_angle=90.0"});
   const auto run = [&](const std::string& dir, const std::string& extra) {
     return test::run_dem("run " + test::quick_case_path() + " --out " + dir + " --quiet --threads 1" + flags + " " + extra);
   };
@@ -125,13 +142,19 @@ TEST(Steadiness, SpinUpUntilSteadyIsLoggedRecordedAndResumable) {
   const auto ends = log.find("spin-up ends after");
   ASSERT_NE(ends, std::string::npos) << log;
   const double revs = std::atof(log.c_str() + log.find('(', ends) + 1);
+  EXPECT_NE(log.find("), steady; sampling starts"), std::string::npos) << log;
   EXPECT_GE(revs, 1.0 - 1e-9);
-  EXPECT_LE(revs, 3.0 + 0.02);
+  EXPECT_LT(revs, 1.1);  // at the first verdict after the minimum, well before the limit
   EXPECT_NE(log.find("snapshots taken steady"), std::string::npos) << log;
 
   const Hdf5File snap = Hdf5File::open_read(base + "/whole/snapshots/snapshot_00001.h5");
   for (const char* a : {"steady", "kinetic_drift", "centre_drift", "angle_drift_deg", "bed_angle_deg"})
     EXPECT_TRUE(snap.has_attribute("/", a)) << a;
+  // The XDMF sidecar's times are the snapshots' own, though sampling began only when decided.
+  const std::string xdmf = test::read_file(base + "/whole/snapshots.xdmf");
+  const auto at = xdmf.find("<Time Value=\"");
+  ASSERT_NE(at, std::string::npos) << xdmf;
+  EXPECT_NEAR(std::atof(xdmf.c_str() + at + 13), snap.read_double_attribute("/", "time"), 1e-9);
   const double steady = snap.read_double_attribute("/", "steady");
   EXPECT_TRUE(steady == 0.0 || steady == 1.0) << steady;  // judged: the spin-up was a revolution at least
   const Hdf5File fields = Hdf5File::open_read(base + "/whole/dem.h5");
