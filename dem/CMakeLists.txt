@@ -4,7 +4,7 @@
 #                    homogeniser, principal axes, statistical errors): no engine header; `compare`
 #                    links it alone
 #   rheodrum_engine  engine/ (particles, contact law, wall, neighbour list, pair loop, drift, the
-#                    step, checkpoints) and parallel/ (barrier, round flags, thread ranges, SIMD)
+#                    step, checkpoints) and parallel/ (barrier, round flags, thread ranges, team size, SIMD)
 #   rheodrum_dem     app/ (case file, run, steadiness, progress, contact experiment): the `dem`
 #                    command's library, for it and the tests
 add_library(rheodrum_data STATIC
@@ -27,6 +27,7 @@ add_library(rheodrum_engine STATIC
   engine/LatticeFill.cpp
   engine/NeighbourList.cpp
   engine/System.cpp
+  parallel/TeamGovernor.cpp
 )
 target_include_directories(rheodrum_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/engine ${CMAKE_CURRENT_SOURCE_DIR}/parallel)
 target_link_libraries(rheodrum_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE rheodrum_data)

@@ -11,6 +11,7 @@ add_executable(dem_tests
   dem/test_homogeniser.cpp
   dem/test_thread_ranges.cpp
   dem/test_team_barrier.cpp
+  dem/test_team_policy.cpp
   dem/test_advance.cpp
   dem/test_pair_loops.cpp
   dem/test_spatial_order.cpp

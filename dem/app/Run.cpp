@@ -20,6 +20,7 @@
 #include "Progress.hpp"
 #include "Steadiness.hpp"
 #include "SnapshotWriter.hpp"
+#include "TeamGovernor.hpp"
 
 namespace rheodrum {
 
@@ -192,9 +193,14 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   }
 
   const std::size_t n = s.particles().size();
-  std::fprintf(log.f, "%s rheodrum dem %s: %s run in %s, %zu beads, dt = %.6g s, %d threads\n", now_text().c_str(),
+  TeamGovernor team(!o.fixed_threads);
+  std::fprintf(log.f, "%s rheodrum dem %s: %s run in %s, %zu beads, dt = %.6g s, %d threads%s\n", now_text().c_str(),
                RHEODRUM_VERSION, o.resume ? "resumed" : (o.init_from.empty() ? "fresh" : "chained"),
-               o.out_dir.c_str(), n, c.dt, omp_get_max_threads());
+               o.out_dir.c_str(), n, c.dt, team.requested(),
+               team.requested() == 1 ? ""
+               : team.adapting()     ? " (fewer while they would wait for cores other processes hold)"
+               : o.fixed_threads     ? " (fixed)"
+                                     : " (fixed: the kernel does not report the threads' waits, no /proc/thread-self/schedstat)");
   std::fprintf(log.f, "  phases [steps]: settle %lld, spin-up %lld%s, sampling %lld (%lld snapshots every %lld)%s%s\n",
                static_cast<long long>(ph.settle), static_cast<long long>(spinup_min),
                c.spinup_until_steady ? (" or more, until steady (at most " + std::to_string(spinup_max) + ")").c_str() : "",
@@ -266,8 +272,16 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   try {
     while (s.step_count() < ph.total()) {
       s.set_omega(s.step_count() < ph.settle ? 0.0 : c.omega());
-      s.advance(next_look(s.step_count()) - s.step_count());
+      const std::int64_t from = s.step_count();
+      s.advance(next_look(from) - from);
       const std::int64_t k = s.step_count();
+      if (team.after_steps(k - from)) {
+        const TeamWindow& w = team.last_window();
+        std::fprintf(log.f, "  t = %.6g s: %d of %d threads from here (the team waited for cores %.2f of the last %.3g s: %s)\n",
+                     s.time(), team.team(), team.requested(), w.waited_seconds / w.wall_seconds, w.wall_seconds,
+                     team.team() < team.requested() ? "the cores are shared" : "the cores are free again");
+        std::fflush(log.f);
+      }
       look_at_steadiness(k);
       if (sampling_decided && k > ph.sampling_start() && (k - ph.sampling_start()) % c.sample_interval == 0) {
         const std::int64_t index = (k - ph.sampling_start()) / c.sample_interval;
@@ -327,6 +341,15 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     std::fprintf(log.f, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
                  static_cast<double>(ph.spinup) * c.dt, static_cast<double>(ph.spinup) * c.dt / period,
                  static_cast<long long>(steady_snapshots), static_cast<long long>(c.snapshots), judge->verdict().text().c_str());
+  if (team.adapting()) {
+    std::string by_team;
+    const auto& steps = team.steps_by_team();
+    for (int t = team.requested(); t >= 1; --t)
+      if (steps[static_cast<std::size_t>(t)] > 0)
+        by_team += (by_team.empty() ? "" : ", ") + std::to_string(t) + ": " +
+                   std::to_string(steps[static_cast<std::size_t>(t)]);
+    std::fprintf(log.f, "  steps by number of threads: %s\n", by_team.c_str());
+  }
   std::fprintf(log.f, "%s complete: %lld steps in this invocation, %.4g particle-steps/s\n\n", now_text().c_str(),
                static_cast<long long>(s.step_count() - first), rate);
   return {true, s.step_count() - first, rate};

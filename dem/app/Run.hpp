@@ -21,6 +21,7 @@ struct RunOptions {
   std::string init_from;        // a finished run's directory: start from its final state, no settling
   std::int64_t stop_at = -1;    // stop (after checkpointing) once this step is reached; for tests
   bool quiet = false;           // no progress on stderr
+  bool fixed_threads = false;   // keep every thread even while they wait for cores (TeamGovernor.hpp)
 };
 
 struct RunResult {

@@ -26,7 +26,7 @@ namespace {
 struct CommonOptions {
   std::string case_path, out_dir;
   int threads = 0;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, fixed_threads = false;
   std::vector<std::string> overrides;
 };
 
@@ -34,6 +34,9 @@ void add_common(CLI::App* app, CommonOptions& o) {
   app->add_option("case", o.case_path, "Case file (TOML), see docs/dem-case-file.md")->required();
   app->add_option("--out", o.out_dir, "Output directory")->required();
   app->add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
+  app->add_flag("--fixed-threads", o.fixed_threads,
+                "Keep every thread while they wait for cores other processes hold (by default the run gives up "
+                "threads then and tries them again every while; results are the same)");
   app->add_flag("--resume", o.resume, "Continue the run in --out from its last checkpoint");
   app->add_option("--set", o.overrides, "Override a case key: section.key=value (TOML value); repeatable");
   app->add_flag("--quiet", o.quiet, "No progress on stderr");
@@ -42,7 +45,8 @@ void add_common(CLI::App* app, CommonOptions& o) {
 
 void report(const std::string& dir, const RunResult& r) {
   if (r.complete) std::printf("%s: complete (%.3g particle-steps/s)\n", dir.c_str(), r.particle_steps_per_second);
-  else std::printf("%s: stopped at a checkpoint; continue with --resume\n", dir.c_str());
+  else std::printf("%s: stopped at a checkpoint (%.3g particle-steps/s); continue with --resume\n", dir.c_str(),
+                   r.particle_steps_per_second);
 }
 
 int contact_command(const std::string& case_path, const std::string& pair, const CollisionSetup& setup_in,
@@ -212,7 +216,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       const CaseConfig c = load_case(run_o.case_path, run_o.overrides);
-      RunOptions o{run_o.out_dir, run_o.threads, run_o.resume, init_from, stop_at, run_o.quiet};
+      RunOptions o{run_o.out_dir, run_o.threads, run_o.resume, init_from, stop_at, run_o.quiet, run_o.fixed_threads};
       report(run_o.out_dir, run_case(c, o));
     } else if (*sweep && dry_run) {
       return sweep_plan(sweep_o.case_path, sweep_o.overrides, sweep_o.out_dir, rate);
@@ -225,7 +229,7 @@ int main(int argc, char** argv) {
         const CaseConfig c = load_case(sweep_o.case_path, ov);
         const std::string dir = sweep_o.out_dir + "/" + run_group_name(rpm);
         const bool started = std::filesystem::exists(dir + "/" + checkpoint_file);
-        RunOptions o{dir, sweep_o.threads, sweep_o.resume && started, previous, -1, sweep_o.quiet};
+        RunOptions o{dir, sweep_o.threads, sweep_o.resume && started, previous, -1, sweep_o.quiet, sweep_o.fixed_threads};
         if (!sweep_o.quiet) std::fprintf(stderr, "sweep: %g rpm in %s\n", rpm, dir.c_str());
         report(dir, run_case(c, o));
         previous = dir;

@@ -2,6 +2,7 @@
 // next step's drift. That changes no operation, only where it is done: the bits are those of
 // n single steps, through list rebuilds (which renumber the beads) and a rotating wall.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <vector>
@@ -50,6 +51,32 @@ TEST(Advance, ManyStepsAtOnceGiveTheBitsOfSingleSteps) {
   EXPECT_TRUE(same_bits(one.neighbours().springs(), many.neighbours().springs()));
   EXPECT_TRUE(same_bits(one.wall_springs(), many.wall_springs()));
   EXPECT_EQ(one.energies().total(), many.energies().total());
+}
+
+TEST(Advance, ATeamThatChangesBetweenAdvancesGivesTheBitsOfOneThread) {
+  // TeamGovernor changes the team between any two advances; the ranges start again from equal
+  // parts and the pair buffers are prepared for the new team, which must change no bit.
+  const int steps = 3000, was = omp_get_max_threads();
+  omp_set_dynamic(0);
+  omp_set_num_threads(1);
+  System one = filled_drum(), changing = filled_drum();
+  one.advance(steps);
+  const int teams[] = {2, 1, 3, 2, 2, 1, 3};
+  for (int done = 0, k = 0; done < steps; ++k) {
+    omp_set_num_threads(teams[k % 7]);
+    const int n = std::min(37 + 50 * (k % 5), steps - done);
+    changing.advance(n);
+    done += n;
+  }
+  omp_set_num_threads(was);
+  ASSERT_GE(one.neighbours().rebuild_count(), 5u) << "the test needs list rebuilds";
+  const ParticleData &a = one.particles(), &b = changing.particles();
+  EXPECT_TRUE(same_bits(a.id, b.id));
+  EXPECT_TRUE(same_bits(a.position, b.position));
+  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+  EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+  EXPECT_TRUE(same_bits(one.neighbours().springs(), changing.neighbours().springs()));
+  EXPECT_TRUE(same_bits(one.wall_springs(), changing.wall_springs()));
 }
 
 // Beads in free flight, spinning, in a turning drum (weight only, no contact): the engine's fused

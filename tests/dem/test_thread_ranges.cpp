@@ -52,5 +52,29 @@ TEST(ThreadRanges, CoverEveryParticleOnceAndBalanceTheMeasuredCost) {
   EXPECT_EQ(got[1].second, 1000u);
 }
 
+TEST(ThreadRanges, ComeBackToBalanceWithinBoundedStepsAfterAPerturbation) {
+  // A thread slowed down (its core shared with another process) records longer times, and its
+  // range shrinks; once the other process is gone the ranges must return to balance, within a
+  // number of steps set by the eighth of the way moved per step: (7/8)^k of the offset is left
+  // after k steps, under 1 % of n from any offset after 40.
+  const int threads = 2;
+  omp_set_dynamic(0);
+  omp_set_num_threads(threads);
+  const std::size_t n = 8000;
+  const std::vector<double> even(n, 1.0);
+  std::vector<double> slowed(n, 1.0);
+  std::fill(slowed.begin() + n / 2, slowed.end(), 3.0);  // thread 1's half, while slowed
+  ThreadRanges r;
+  auto got = step(r, even, threads);
+  for (int s = 0; s < 200; ++s) got = step(r, slowed, threads);
+  ASSERT_LT(static_cast<double>(got[1].second - got[1].first), 0.42 * n) << "the perturbation moved the ranges";
+  for (int s = 0; s < 40; ++s) got = step(r, even, threads);
+  EXPECT_NEAR(static_cast<double>(got[0].second), 0.5 * n, 0.01 * n);
+  // From the most lopsided ranges too.
+  r.split_at({0, n - 1, n});
+  for (int s = 0; s < 40; ++s) got = step(r, even, threads);
+  EXPECT_NEAR(static_cast<double>(got[0].second), 0.5 * n, 0.01 * n);
+}
+
 }  // namespace
 }  // namespace rheodrum

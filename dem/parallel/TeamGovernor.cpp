@@ -1,0 +1,56 @@
+#include "TeamGovernor.hpp"
+
+#include <omp.h>
+
+#include <cstdio>
+
+namespace rheodrum {
+
+namespace {
+thread_local double last_reading = -1;  // this thread's run delay when last read, seconds
+}
+
+double TeamGovernor::thread_run_delay() {
+  std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r");
+  if (!f) return -1;
+  unsigned long long on_cpu = 0, waiting = 0;
+  const int got = std::fscanf(f, "%llu %llu", &on_cpu, &waiting);
+  std::fclose(f);
+  return got == 2 ? 1e-9 * static_cast<double>(waiting) : -1;
+}
+
+double TeamGovernor::team_run_delay(int team) {
+  double sum = 0;
+#pragma omp parallel num_threads(team) reduction(+ : sum)
+  {
+    const double now = thread_run_delay();
+    if (last_reading >= 0 && now >= last_reading) sum += now - last_reading;
+    last_reading = now;
+  }
+  return sum;
+}
+
+TeamGovernor::TeamGovernor(bool adapt, double window_seconds)
+    : adapt_(adapt && thread_run_delay() >= 0), window_seconds_(window_seconds), policy_(omp_get_max_threads()),
+      steps_by_team_(static_cast<std::size_t>(policy_.requested()) + 1, 0) {}
+
+bool TeamGovernor::after_steps(std::int64_t steps) {
+  steps_by_team_[static_cast<std::size_t>(policy_.team())] += steps;
+  if (!adapt_ || policy_.requested() == 1) return false;
+  const double now = omp_get_wtime();
+  if (window_start_ < 0) {  // the first window starts here: its team's readings are the baseline
+    team_run_delay(policy_.team());
+    window_start_ = now;
+    return false;
+  }
+  if (now - window_start_ < window_seconds_) return false;
+  last_ = {now - window_start_, team_run_delay(policy_.team())};
+  const int before = policy_.settled();
+  const int team = policy_.decide(last_);
+  omp_set_num_threads(team);
+  team_run_delay(team);  // the baseline of the next window, for threads that were not in this one
+  window_start_ = omp_get_wtime();
+  return policy_.settled() != before;
+}
+
+}  // namespace rheodrum

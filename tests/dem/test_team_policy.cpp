@@ -1,0 +1,158 @@
+// TeamPolicy: a team that waits for cores gives threads up and tries them again, ever less
+// often while the cores stay shared; TeamGovernor: the kernel's run delay, read per thread,
+// tells a team beside busy processes from one with cores of its own.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "TeamGovernor.hpp"
+#include "TeamPolicy.hpp"
+
+namespace rheodrum {
+namespace {
+
+constexpr double window = 0.25;
+const TeamWindow free_cores{window, 0.0};
+TeamWindow waited(double cores) { return {window, cores * window}; }
+
+// Windows until the policy next tries a larger team (or `limit` windows).
+int windows_to_next_try(TeamPolicy& p, int limit = 1000) {
+  for (int k = 1; k <= limit; ++k) {
+    p.decide(free_cores);
+    if (p.probing()) return k;
+  }
+  return -1;
+}
+
+TEST(TeamPolicy, KeepsTheTeamWhileEachThreadHasACore) {
+  TeamPolicy p(4);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(p.decide(waited(0.05)), 4);
+  EXPECT_FALSE(p.probing());
+}
+
+TEST(TeamPolicy, GivesUpAThreadPerCoreOfWaitingDownToOne) {
+  TeamPolicy two(2);
+  EXPECT_EQ(two.decide(waited(0.67)), 1);  // 2 threads beside 1 busy process on 2 cores
+  EXPECT_EQ(two.decide(waited(0.9)), 1);   // never below one
+  TeamPolicy sixteen(16);
+  EXPECT_EQ(sixteen.decide(waited(3.2)), 13);  // 16 beside 4 busy processes on 16 cores
+  EXPECT_EQ(sixteen.decide(waited(0.8)), 12);
+  TeamPolicy one(1);
+  EXPECT_EQ(one.decide(waited(1.0)), 1);
+}
+
+TEST(TeamPolicy, TriesAgainEverLessOftenWhileTheCoresStayShared) {
+  TeamPolicy p(2);
+  p.decide(waited(0.67));
+  int every = windows_to_next_try(p);
+  EXPECT_EQ(every, static_cast<int>(TeamPolicy::first_probe / window));
+  EXPECT_EQ(p.team(), 2);
+  for (int failed = 0; failed < 8; ++failed) {
+    EXPECT_EQ(p.decide(waited(0.67)), 1) << "a try that waits goes back";
+    const int next = windows_to_next_try(p);
+    EXPECT_EQ(next, std::min(2 * every, static_cast<int>(TeamPolicy::last_probe / window)));
+    every = next;
+  }
+  // A try that finds the cores free keeps the team, and it stays.
+  EXPECT_EQ(p.decide(free_cores), 2);
+  EXPECT_FALSE(p.probing());
+  EXPECT_EQ(p.settled(), 2);
+  for (int k = 0; k < 500; ++k) EXPECT_EQ(p.decide(free_cores), 2);
+}
+
+TEST(TeamPolicy, ClimbsBackOneThreadAtATime) {
+  TeamPolicy p(8);
+  p.decide(waited(4.0));
+  ASSERT_EQ(p.team(), 4);
+  int windows = 0;
+  while (p.settled() < 8 && windows < 1000) {
+    p.decide(free_cores);
+    ++windows;
+    EXPECT_LE(p.team(), p.settled() + 1);
+  }
+  EXPECT_EQ(p.settled(), 8);
+  // first_probe / window windows per thread regained, one more each for the try itself
+  EXPECT_EQ(windows, 4 * (static_cast<int>(TeamPolicy::first_probe / window) + 1));
+}
+
+// Busy threads of this process, one per core, for as long as `stop` is false: beside them a
+// team of two waits for cores whatever the machine's size.
+struct Competitors {
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> threads;
+  Competitors() {
+    for (int k = 0; k < omp_get_num_procs(); ++k)
+      threads.emplace_back([this] {
+        volatile unsigned x = 0;
+        while (!stop.load(std::memory_order_relaxed)) x = x + 1;
+      });
+  }
+  ~Competitors() { end(); }
+  void end() {
+    stop = true;
+    for (auto& t : threads)
+      if (t.joinable()) t.join();
+  }
+};
+
+// Steps of a team: each thread of the current team spins for 1 ms, then all meet (as the
+// engine's threads do at its barriers).
+void team_steps(double seconds) {
+  const double until = omp_get_wtime() + seconds;
+  while (omp_get_wtime() < until) {
+#pragma omp parallel
+    {
+      const double t = omp_get_wtime() + 1e-3;
+      while (omp_get_wtime() < t) {
+      }
+    }
+  }
+}
+
+TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
+  if (TeamGovernor::thread_run_delay() < 0) GTEST_SKIP() << "no /proc/thread-self/schedstat here";
+  const int was = omp_get_max_threads();
+  omp_set_dynamic(0);
+  omp_set_num_threads(2);
+  TeamGovernor g(true, window);
+  ASSERT_TRUE(g.adapting());
+  const auto run_for = [&](double seconds, int until_team) {  // windows until the team is until_team
+    const double until = omp_get_wtime() + seconds;
+    g.after_steps(0);
+    while (omp_get_wtime() < until && (g.team() != until_team || g.last_window().wall_seconds == 0)) {
+      team_steps(0.05);
+      g.after_steps(1);
+    }
+    return g.team();
+  };
+  {
+    Competitors busy;
+    EXPECT_EQ(run_for(10.0, 1), 1) << "the team waited " << g.last_window().waited_seconds << " s of "
+                                   << g.last_window().wall_seconds << " s and kept its threads";
+    busy.end();
+  }
+  EXPECT_EQ(run_for(3 * TeamPolicy::last_probe, 2), 2) << "the team did not come back to 2 threads";
+  omp_set_num_threads(was);
+}
+
+TEST(TeamGovernor, AFixedTeamStaysWhateverHappens) {
+  const int was = omp_get_max_threads();
+  omp_set_num_threads(2);
+  TeamGovernor g(false, window);
+  EXPECT_FALSE(g.adapting());
+  Competitors busy;
+  for (int k = 0; k < 20; ++k) {
+    team_steps(0.05);
+    EXPECT_FALSE(g.after_steps(1));
+  }
+  EXPECT_EQ(g.team(), 2);
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  omp_set_num_threads(was);
+}
+
+}  // namespace
+}  // namespace rheodrum
