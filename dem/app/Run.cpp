@@ -277,8 +277,9 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
       const std::int64_t k = s.step_count();
       if (team.after_steps(k - from)) {
         const TeamWindow& w = team.last_window();
-        std::fprintf(log.f, "  t = %.6g s: %d of %d threads from here (the team waited for cores %.2f of the last %.3g s: %s)\n",
-                     s.time(), team.team(), team.requested(), w.waited_seconds / w.wall_seconds, w.wall_seconds,
+        std::fprintf(log.f, "  t = %.6g s: %d of %d threads from here (over the last %.3g s the team waited for cores %.2f "
+                     "of the time, other processes ran on %.2f cores: %s)\n", s.time(), team.team(), team.requested(),
+                     w.wall_seconds, w.waited_seconds / w.wall_seconds, w.others_seconds / w.wall_seconds,
                      team.team() < team.requested() ? "the cores are shared" : "the cores are free again");
         std::fflush(log.f);
       }

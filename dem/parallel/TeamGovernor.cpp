@@ -1,6 +1,8 @@
 #include "TeamGovernor.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -19,6 +21,21 @@ double TeamGovernor::thread_run_delay() {
   return got == 2 ? 1e-9 * static_cast<double>(waiting) : -1;
 }
 
+double TeamGovernor::others_cpu_seconds() {
+  std::FILE* f = std::fopen("/proc/stat", "r");
+  if (!f) return -1;
+  unsigned long long user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0;
+  const int got = std::fscanf(f, "cpu %llu %llu %llu %llu %llu %llu %llu", &user, &nice, &system, &idle, &iowait, &irq,
+                              &softirq);
+  std::fclose(f);
+  rusage self{};
+  if (got != 7 || getrusage(RUSAGE_SELF, &self) != 0) return -1;
+  const double tick = 1.0 / static_cast<double>(sysconf(_SC_CLK_TCK));
+  const double busy = tick * static_cast<double>(user + nice + system + irq + softirq);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return busy - seconds(self.ru_utime) - seconds(self.ru_stime);
+}
+
 double TeamGovernor::team_run_delay(int team) {
   double sum = 0;
 #pragma omp parallel num_threads(team) reduction(+ : sum)
@@ -31,7 +48,7 @@ double TeamGovernor::team_run_delay(int team) {
 }
 
 TeamGovernor::TeamGovernor(bool adapt, double window_seconds)
-    : adapt_(adapt && thread_run_delay() >= 0), window_seconds_(window_seconds), policy_(omp_get_max_threads()),
+    : adapt_(adapt && thread_run_delay() >= 0 && others_cpu_seconds() >= 0), window_seconds_(window_seconds), policy_(omp_get_max_threads()),
       steps_by_team_(static_cast<std::size_t>(policy_.requested()) + 1, 0) {}
 
 bool TeamGovernor::after_steps(std::int64_t steps) {
@@ -41,10 +58,13 @@ bool TeamGovernor::after_steps(std::int64_t steps) {
   if (window_start_ < 0) {  // the first window starts here: its team's readings are the baseline
     team_run_delay(policy_.team());
     window_start_ = now;
+    others_start_ = others_cpu_seconds();
     return false;
   }
   if (now - window_start_ < window_seconds_) return false;
-  last_ = {now - window_start_, team_run_delay(policy_.team())};
+  const double others = others_cpu_seconds();
+  last_ = {now - window_start_, team_run_delay(policy_.team()), std::max(0.0, others - others_start_)};
+  others_start_ = others;
   const int before = policy_.settled();
   const int team = policy_.decide(last_);
   omp_set_num_threads(team);

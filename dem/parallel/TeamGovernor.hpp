@@ -1,8 +1,9 @@
 #pragma once
 // The size of the OpenMP team a run steps with, changed between windows of steps by TeamPolicy
 // from the time its threads waited for a core: the run delay Linux keeps per thread
-// (/proc/thread-self/schedstat, second field: nanoseconds runnable but not running). Spinning
-// and sleeping threads tell nothing; a thread waiting for a core is what makes the others wait.
+// (/proc/thread-self/schedstat, second field: nanoseconds runnable but not running), beside the
+// CPU time other processes took (/proc/stat's busy time less this process's own). Spinning and
+// sleeping threads tell nothing; a thread waiting for a core is what makes the others wait.
 // Where the kernel does not say (no schedstat), the team stays as requested.
 #include <cstdint>
 #include <vector>
@@ -30,6 +31,9 @@ class TeamGovernor {
 
   // The run delay of the calling thread in seconds since the thread started; < 0 if unknown.
   static double thread_run_delay();
+  // CPU seconds of every process on the machine but this one, since boot (a difference of two
+  // readings is what counts); < 0 if unknown.
+  static double others_cpu_seconds();
 
  private:
   // Summed over a team of `team` threads: run delay since each one's last reading.
@@ -38,7 +42,7 @@ class TeamGovernor {
   bool adapt_;
   double window_seconds_;
   TeamPolicy policy_;
-  double window_start_ = -1;
+  double window_start_ = -1, others_start_ = 0;
   TeamWindow last_;
   std::vector<std::int64_t> steps_by_team_;
 };

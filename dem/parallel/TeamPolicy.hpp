@@ -7,8 +7,13 @@
 // (bench/README.md). Which thread does which particle never changes a result, so the team may
 // change between any two steps. Rules:
 // - the cores are shared when the team's threads together waited for a core for at least
-//   `shared` of the window (0 when each has a core): the team then gives up as many threads as
-//   cores' worth of waiting (at least one), down to one thread;
+//   `shared` of the window (0 when each has a core) while other processes ran on the machine for
+//   at least `shared` cores' worth of it (the team's own threads can wait for each other's core
+//   where the kernel puts a woken thread beside its waker: giving up a thread is no cure for
+//   that, and a quiet machine showed such waits of 0.1-0.4 in a few windows a minute): the team
+//   then, once that held for `patience` windows in a row (a short process, a few tenths of a
+//   second, is not worth the slower rate of a smaller team until the next try), gives up a
+//   thread per core's worth of the smaller of the two (at least one), down to one;
 // - a smaller team tries one thread more after `first_probe` seconds; a try that waits too
 //   goes back, and the next waits twice as long (up to `last_probe`), so that a lasting
 //   competitor costs a try at the slower rate every half a minute, and a departed one is
@@ -21,11 +26,13 @@ namespace rheodrum {
 struct TeamWindow {
   double wall_seconds = 0;    // the window's length
   double waited_seconds = 0;  // the run delay summed over the team's threads
+  double others_seconds = 0;  // CPU time of the machine's other processes
 };
 
 class TeamPolicy {
  public:
-  static constexpr double shared = 0.1;       // cores' worth of waiting
+  static constexpr double shared = 0.25;      // cores' worth of waiting, and of other processes
+  static constexpr int patience = 2;          // windows
   static constexpr double first_probe = 2.0;  // seconds
   static constexpr double last_probe = 32.0;
 
@@ -38,7 +45,7 @@ class TeamPolicy {
 
   // After a window run at team() threads: the team for the next.
   int decide(const TeamWindow& w) {
-    const double waited = w.wall_seconds > 0 ? w.waited_seconds / w.wall_seconds : 0;
+    const double waited = w.wall_seconds > 0 ? std::min(w.waited_seconds, w.others_seconds) / w.wall_seconds : 0;
     const bool contended = waited >= shared;
     if (probing_) {
       probing_ = false;
@@ -52,7 +59,9 @@ class TeamPolicy {
       since_change_ = 0;
       return team_;
     }
-    if (contended && team_ > 1) {
+    contended_for_ = contended ? contended_for_ + 1 : 0;
+    if (contended_for_ >= patience && team_ > 1) {
+      contended_for_ = 0;
       team_ = std::max(1, team_ - std::max(1, static_cast<int>(std::lround(waited))));
       settled_ = team_;
       since_change_ = 0;
@@ -69,6 +78,7 @@ class TeamPolicy {
  private:
   int requested_, team_, settled_;
   bool probing_ = false;
+  int contended_for_ = 0;    // windows in a row
   double since_change_ = 0;  // seconds at the settled team since it was last decided
   double probe_every_ = first_probe;
 };

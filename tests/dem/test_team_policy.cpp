@@ -1,12 +1,14 @@
-// TeamPolicy: a team that waits for cores gives threads up and tries them again, ever less
-// often while the cores stay shared; TeamGovernor: the kernel's run delay, read per thread,
-// tells a team beside busy processes from one with cores of its own.
+// TeamPolicy: a team that waits for cores other processes hold gives threads up and tries them
+// again, ever less often while the cores stay shared; TeamGovernor: the kernel's run delay, read
+// per thread, and the other processes' CPU time tell a team beside busy processes from one with
+// cores of its own.
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include <atomic>
-#include <chrono>
-#include <thread>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <vector>
 
 #include "TeamGovernor.hpp"
@@ -17,7 +19,9 @@ namespace {
 
 constexpr double window = 0.25;
 const TeamWindow free_cores{window, 0.0};
-TeamWindow waited(double cores) { return {window, cores * window}; }
+// A window in which the team waited `cores` cores' worth for a core while other processes ran
+// on `others` cores.
+TeamWindow waited(double cores, double others = 1.0) { return {window, cores * window, others * window}; }
 
 // Windows until the policy next tries a larger team (or `limit` windows).
 int windows_to_next_try(TeamPolicy& p, int limit = 1000) {
@@ -34,20 +38,42 @@ TEST(TeamPolicy, KeepsTheTeamWhileEachThreadHasACore) {
   EXPECT_FALSE(p.probing());
 }
 
+TEST(TeamPolicy, KeepsTheTeamWhenItsThreadsWaitOnlyForEachOther) {
+  // Waits with no other process running: the kernel put two of the team's threads on one core
+  // for a while; fewer threads would not help.
+  TeamPolicy p(2);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(p.decide(waited(0.44, 0.02)), 2);
+}
+
+// The team after `patience` windows like w.
+int after_patience(TeamPolicy& p, const TeamWindow& w) {
+  for (int k = 1; k < TeamPolicy::patience; ++k) p.decide(w);
+  return p.decide(w);
+}
+
 TEST(TeamPolicy, GivesUpAThreadPerCoreOfWaitingDownToOne) {
   TeamPolicy two(2);
-  EXPECT_EQ(two.decide(waited(0.67)), 1);  // 2 threads beside 1 busy process on 2 cores
-  EXPECT_EQ(two.decide(waited(0.9)), 1);   // never below one
+  EXPECT_EQ(after_patience(two, waited(0.67)), 1);  // 2 threads beside 1 busy process on 2 cores
+  EXPECT_EQ(after_patience(two, waited(0.9)), 1);   // never below one
   TeamPolicy sixteen(16);
-  EXPECT_EQ(sixteen.decide(waited(3.2)), 13);  // 16 beside 4 busy processes on 16 cores
-  EXPECT_EQ(sixteen.decide(waited(0.8)), 12);
+  EXPECT_EQ(after_patience(sixteen, waited(3.2, 4.0)), 13);  // 16 beside 4 busy processes on 16 cores
+  EXPECT_EQ(after_patience(sixteen, waited(0.8, 4.0)), 12);
+  EXPECT_EQ(after_patience(sixteen, waited(3.2, 1.0)), 11);  // no more threads than the others' cores
   TeamPolicy one(1);
-  EXPECT_EQ(one.decide(waited(1.0)), 1);
+  EXPECT_EQ(after_patience(one, waited(1.0)), 1);
+}
+
+TEST(TeamPolicy, AShortCompetitorIsWaitedOut) {
+  TeamPolicy p(2);
+  for (int k = 0; k < 50; ++k) {
+    for (int w = 1; w < TeamPolicy::patience; ++w) EXPECT_EQ(p.decide(waited(0.67)), 2);
+    EXPECT_EQ(p.decide(free_cores), 2);
+  }
 }
 
 TEST(TeamPolicy, TriesAgainEverLessOftenWhileTheCoresStayShared) {
   TeamPolicy p(2);
-  p.decide(waited(0.67));
+  after_patience(p, waited(0.67));
   int every = windows_to_next_try(p);
   EXPECT_EQ(every, static_cast<int>(TeamPolicy::first_probe / window));
   EXPECT_EQ(p.team(), 2);
@@ -66,7 +92,7 @@ TEST(TeamPolicy, TriesAgainEverLessOftenWhileTheCoresStayShared) {
 
 TEST(TeamPolicy, ClimbsBackOneThreadAtATime) {
   TeamPolicy p(8);
-  p.decide(waited(4.0));
+  after_patience(p, waited(4.0, 4.0));
   ASSERT_EQ(p.team(), 4);
   int windows = 0;
   while (p.settled() < 8 && windows < 1000) {
@@ -79,23 +105,27 @@ TEST(TeamPolicy, ClimbsBackOneThreadAtATime) {
   EXPECT_EQ(windows, 4 * (static_cast<int>(TeamPolicy::first_probe / window) + 1));
 }
 
-// Busy threads of this process, one per core, for as long as `stop` is false: beside them a
-// team of two waits for cores whatever the machine's size.
+// Busy processes, one per core, until end(): beside them a team of two waits for cores whatever
+// the machine's size.
 struct Competitors {
-  std::atomic<bool> stop{false};
-  std::vector<std::thread> threads;
+  std::vector<pid_t> pids;
   Competitors() {
-    for (int k = 0; k < omp_get_num_procs(); ++k)
-      threads.emplace_back([this] {
-        volatile unsigned x = 0;
-        while (!stop.load(std::memory_order_relaxed)) x = x + 1;
-      });
+    for (int k = 0; k < omp_get_num_procs(); ++k) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        alarm(120);  // bounded, whatever becomes of the test
+        for (;;) asm volatile("");
+      }
+      if (pid > 0) pids.push_back(pid);
+    }
   }
   ~Competitors() { end(); }
   void end() {
-    stop = true;
-    for (auto& t : threads)
-      if (t.joinable()) t.join();
+    for (const pid_t pid : pids) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+    pids.clear();
   }
 };
 
@@ -114,7 +144,8 @@ void team_steps(double seconds) {
 }
 
 TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
-  if (TeamGovernor::thread_run_delay() < 0) GTEST_SKIP() << "no /proc/thread-self/schedstat here";
+  if (TeamGovernor::thread_run_delay() < 0 || TeamGovernor::others_cpu_seconds() < 0)
+    GTEST_SKIP() << "no /proc/thread-self/schedstat or /proc/stat here";
   const int was = omp_get_max_threads();
   omp_set_dynamic(0);
   omp_set_num_threads(2);
@@ -132,7 +163,8 @@ TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
   {
     Competitors busy;
     EXPECT_EQ(run_for(10.0, 1), 1) << "the team waited " << g.last_window().waited_seconds << " s of "
-                                   << g.last_window().wall_seconds << " s and kept its threads";
+                                   << g.last_window().wall_seconds << " s, others ran "
+                                   << g.last_window().others_seconds << " s, and it kept its threads";
     busy.end();
   }
   EXPECT_EQ(run_for(3 * TeamPolicy::last_probe, 2), 2) << "the team did not come back to 2 threads";
