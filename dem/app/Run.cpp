@@ -253,8 +253,8 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   };
 
   // The first step after k at which the run looks at the state (a sample, a checkpoint, a
-  // progress line, the end of the settling, a stop, the end): the steps up to it are one
-  // System::advance.
+  // progress line, the end of the settling, a stop, the end, the end of the team's window): the
+  // steps up to it are one System::advance.
   const auto next_look = [&](std::int64_t k) {
     const auto next_multiple = [k](std::int64_t from, std::int64_t every) {  // from + j·every > k, j ≥ 1
       return k < from ? from + every : from + ((k - from) / every + 1) * every;
@@ -266,7 +266,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     if (!sampling_decided && k < ph.settle + spinup_max) next = std::min(next, ph.settle + spinup_max);
     if (k < ph.settle) next = std::min(next, ph.settle);  // the drum starts turning
     if (o.stop_at >= 0) next = std::min(next, std::max(o.stop_at, k + 1));
-    return next;
+    return std::min(next, k + team.steps_to_window_end());  // the team's size is looked at on time
   };
 
   try {

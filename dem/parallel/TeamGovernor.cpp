@@ -4,6 +4,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace rheodrum {
@@ -51,13 +53,24 @@ TeamGovernor::TeamGovernor(bool adapt, double window_seconds)
     : adapt_(adapt && thread_run_delay() >= 0 && others_cpu_seconds() >= 0), window_seconds_(window_seconds), policy_(omp_get_max_threads()),
       steps_by_team_(static_cast<std::size_t>(policy_.requested()) + 1, 0) {}
 
+std::int64_t TeamGovernor::steps_to_window_end() const {
+  constexpr std::int64_t unlimited = std::int64_t(1) << 40;
+  if (!adapt_ || policy_.requested() == 1 || window_start_ < 0 || window_steps_ == 0) return unlimited;
+  const double elapsed = omp_get_wtime() - window_start_;
+  const double left = window_seconds_ - elapsed;
+  if (left <= 0 || elapsed <= 0) return 1;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(left * static_cast<double>(window_steps_) / elapsed)));
+}
+
 bool TeamGovernor::after_steps(std::int64_t steps) {
   steps_by_team_[static_cast<std::size_t>(policy_.team())] += steps;
   if (!adapt_ || policy_.requested() == 1) return false;
+  window_steps_ += steps;
   const double now = omp_get_wtime();
   if (window_start_ < 0) {  // the first window starts here: its team's readings are the baseline
     team_run_delay(policy_.team());
     window_start_ = now;
+    window_steps_ = 0;
     others_start_ = others_cpu_seconds();
     return false;
   }
@@ -70,6 +83,7 @@ bool TeamGovernor::after_steps(std::int64_t steps) {
   omp_set_num_threads(team);
   team_run_delay(team);  // the baseline of the next window, for threads that were not in this one
   window_start_ = omp_get_wtime();
+  window_steps_ = 0;
   return policy_.settled() != before;
 }
 

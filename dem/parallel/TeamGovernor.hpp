@@ -15,12 +15,17 @@ namespace rheodrum {
 class TeamGovernor {
  public:
   // The team requested is omp_get_max_threads() now; adapt false keeps it whatever happens.
-  explicit TeamGovernor(bool adapt, double window_seconds = 0.25);
+  explicit TeamGovernor(bool adapt, double window_seconds = 0.2);
 
   // Between two calls of the stepping, after `steps` more steps: at the end of a window,
   // measures it, decides the next team and sets it (omp_set_num_threads). True if the team
   // changed for longer than a try (a change worth telling the user).
   bool after_steps(std::int64_t steps);
+
+  // How many steps the stepping should run before the next after_steps(), so that the window
+  // ends on time (from the steps per second of the window so far; a large number when the team
+  // is fixed).
+  std::int64_t steps_to_window_end() const;
 
   bool adapting() const { return adapt_; }
   int team() const { return policy_.team(); }
@@ -43,6 +48,7 @@ class TeamGovernor {
   double window_seconds_;
   TeamPolicy policy_;
   double window_start_ = -1, others_start_ = 0;
+  std::int64_t window_steps_ = 0;  // steps since the window started
   TeamWindow last_;
   std::vector<std::int64_t> steps_by_team_;
 };

@@ -14,10 +14,11 @@
 //   then, once that held for `patience` windows in a row (a short process, a few tenths of a
 //   second, is not worth the slower rate of a smaller team until the next try), gives up a
 //   thread per core's worth of the smaller of the two (at least one), down to one;
-// - a smaller team tries one thread more after `first_probe` seconds; a try that waits too
-//   goes back, and the next waits twice as long (up to `last_probe`), so that a lasting
-//   competitor costs a try at the slower rate every half a minute, and a departed one is
-//   noticed within seconds to half a minute.
+// - a smaller team tries one thread more as soon as a window finds the other processes gone
+//   (their CPU time below `shared`), else after `first_probe` seconds; a try that waits too goes
+//   back, and the next waits twice as long (up to `last_probe`: where the others run on cores
+//   the team does not need, only a try tells), so that a lasting competitor costs a try at the
+//   slower rate every minute, and a departed one is noticed in the next window.
 #include <algorithm>
 #include <cmath>
 
@@ -33,8 +34,8 @@ class TeamPolicy {
  public:
   static constexpr double shared = 0.25;      // cores' worth of waiting, and of other processes
   static constexpr int patience = 2;          // windows
-  static constexpr double first_probe = 2.0;  // seconds
-  static constexpr double last_probe = 32.0;
+  static constexpr double first_probe = 4.0;  // seconds
+  static constexpr double last_probe = 64.0;
 
   explicit TeamPolicy(int requested) : requested_(std::max(1, requested)), team_(requested_), settled_(team_) {}
 
@@ -68,7 +69,8 @@ class TeamPolicy {
       return team_;
     }
     since_change_ += w.wall_seconds;
-    if (team_ < requested_ && since_change_ >= probe_every_) {
+    const bool others_gone = w.others_seconds < shared * w.wall_seconds;
+    if (team_ < requested_ && (others_gone || since_change_ >= probe_every_)) {
       probing_ = true;
       ++team_;
     }

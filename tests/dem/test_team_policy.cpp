@@ -23,10 +23,14 @@ const TeamWindow free_cores{window, 0.0};
 // on `others` cores.
 TeamWindow waited(double cores, double others = 1.0) { return {window, cores * window, others * window}; }
 
-// Windows until the policy next tries a larger team (or `limit` windows).
+// A smaller team beside a lasting competitor: its threads have cores, the other process runs on
+// the one they gave up.
+const TeamWindow others_elsewhere{window, 0.0, window};
+
+// Windows until the policy next tries a larger team (or `limit` windows), the competitor lasting.
 int windows_to_next_try(TeamPolicy& p, int limit = 1000) {
   for (int k = 1; k <= limit; ++k) {
-    p.decide(free_cores);
+    p.decide(others_elsewhere);
     if (p.probing()) return k;
   }
   return -1;
@@ -90,13 +94,23 @@ TEST(TeamPolicy, TriesAgainEverLessOftenWhileTheCoresStayShared) {
   for (int k = 0; k < 500; ++k) EXPECT_EQ(p.decide(free_cores), 2);
 }
 
+TEST(TeamPolicy, TriesAtOnceWhenTheOtherProcessesAreGone) {
+  TeamPolicy p(2);
+  after_patience(p, waited(0.67));
+  ASSERT_EQ(p.team(), 1);
+  EXPECT_EQ(p.decide(free_cores), 2);
+  EXPECT_TRUE(p.probing());
+  EXPECT_EQ(p.decide(free_cores), 2);
+  EXPECT_EQ(p.settled(), 2);
+}
+
 TEST(TeamPolicy, ClimbsBackOneThreadAtATime) {
   TeamPolicy p(8);
   after_patience(p, waited(4.0, 4.0));
   ASSERT_EQ(p.team(), 4);
   int windows = 0;
   while (p.settled() < 8 && windows < 1000) {
-    p.decide(free_cores);
+    p.decide(others_elsewhere);
     ++windows;
     EXPECT_LE(p.team(), p.settled() + 1);
   }
