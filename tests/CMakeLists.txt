@@ -45,7 +45,7 @@ target_link_libraries(stability_tests PRIVATE rheodrum_stability GTest::gtest_ma
 gtest_discover_tests(stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The μ(I) header, compiled as C++11 (the standard OpenFOAM v1912's wmake uses).
-add_executable(muI_tests continuum/test_muI.cpp)
+add_executable(muI_tests continuum/test_muI.cpp continuum/test_nonlocal.cpp)
 target_include_directories(muI_tests PRIVATE ${PROJECT_SOURCE_DIR}/continuum/muI)
 target_link_libraries(muI_tests PRIVATE GTest::gtest_main)
 set_target_properties(muI_tests PROPERTIES CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON)

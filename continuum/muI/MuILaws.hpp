@@ -228,6 +228,57 @@ struct BarkerGrayLaw {
   }
 };
 
+// Non-local granular fluidity (NGF: Kamrin & Koval 2012; Henann & Kamrin 2013, 2014). The
+// fluidity g = γ̇/μ spreads over the cooperativity length ξ(μ) = A d / sqrt|μ − μs|:
+//   steady (2013):   A² d² ∇²g = |μ − μs| (g − g_loc(μ, p)),
+//   dynamic (2014):  t₀ ∂g/∂t = A² d² ∇²g − (μs − μ) g − b μ sqrt(ρs d²/p) g²,  t₀ = d sqrt(ρs/p),
+// and the stress follows from η = p/g (τ = μ p S, γ̇ = g μ). g_loc is the local law's fluidity:
+// the Jop law linearised at μs, μ = μs + b I with b = (μ₂ − μs)/I₀, above μs, 0 below (as
+// Henann & Kamrin calibrate it; the full Jop law has no inverse at μ ≥ μ₂). The two forms share
+// g_loc as their homogeneous state and ξ for small departures from it; the dynamic one also has
+// g = 0 as a solution, and a layer on a slope thinner than h_stop decays to it.
+struct NonlocalFluidityLaw {
+  double mu_s, mu2, I0, A;
+  static const char* name() { return "nonlocalFluidity"; }
+  static const std::size_t coefficients = 4;
+  static const char* coefficient(std::size_t k) {
+    static const char* const n[coefficients] = {"muS", "mu2", "I0", "A"};
+    return n[k];
+  }
+  static NonlocalFluidityLaw from(const double* c) {
+    NonlocalFluidityLaw l = {c[0], c[1], c[2], c[3]};
+    return l;
+  }
+  static NonlocalFluidityLaw literature() {  // glass beads, Henann & Kamrin (2013)
+    NonlocalFluidityLaw l = {0.3819, 0.6435, 0.278, 0.48};
+    return l;
+  }
+  double b() const { return (mu2 - mu_s) / I0; }
+  // The local law it reduces to where ξ is small against the flow's scale, and its inverse.
+  double mu(double I) const { return mu_s + b() * I; }
+  double local_inertial_number(double mu_) const { return mu_ > mu_s ? (mu_ - mu_s) / b() : 0.0; }
+  // g_loc = γ̇_loc / μ, γ̇_loc = I_loc sqrt(p/ρs) / d  [1/s].
+  double local_fluidity(double mu_, double p, double rho_s, double d) const {
+    return mu_ > mu_s ? local_inertial_number(mu_) * std::sqrt(p / rho_s) / (d * mu_) : 0.0;
+  }
+  // ξ(μ) = A d / sqrt|μ − μs|, infinite at μs.
+  double cooperativity_length(double mu_, double d) const {
+    const double dm = std::fabs(mu_ - mu_s);
+    return dm > 0.0 ? A * d / std::sqrt(dm) : HUGE_VAL;
+  }
+  // The dynamic form's terms other than the diffusion: −(μs − μ) g − b μ sqrt(ρs d²/p) g².
+  double dynamic_source(double g, double mu_, double p, double rho_s, double d) const {
+    return -(mu_s - mu_) * g - b() * mu_ * std::sqrt(rho_s * d * d / p) * g * g;
+  }
+  double time_scale(double p, double rho_s, double d) const { return d * std::sqrt(rho_s / p); }
+  // The thickness below which a layer on a rough slope (g = 0 at the base, no flux through the
+  // free surface) stops, from the dynamic form linearised about g = 0: A² d² g'' + (μ − μs) g = 0
+  // has a growing solution only for H > (π/2) ξ(tan θ). Infinite for tan θ ≤ μs.
+  double stopping_height(double tan_theta, double d) const {
+    return tan_theta > mu_s ? 0.5 * 3.14159265358979323846 * cooperativity_length(tan_theta, d) : HUGE_VAL;
+  }
+};
+
 }  // namespace muI
 }  // namespace rheodrum
 
