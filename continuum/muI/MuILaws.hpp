@@ -279,6 +279,24 @@ struct NonlocalFluidityLaw {
   }
 };
 
+// The frozen state of NGF at (I, p) for perturbations of wavenumber k (SPEC §6's analysis, the
+// fluidity following the flow at once, i.e. the steady form or t₀ λ ≪ K): perturbing τ = 2 (p/g) D
+// and the fluidity equation about the homogeneous state g = g_loc(μ, p), μ = μs + b I, gives the
+// local laws' form δτ = 2η δD + S (a δp + b S:δD) with
+//   a = μ (1 − (μ − μs)/(2K)),  b = −η μs / K,  K = A² d² k² + μ
+// (both forms of the fluidity equation linearise alike there). At A = 0, K = μ: the linearised
+// Jop law's a = μ(1 − ν/2), b = η(ν − 1), ν = (μ − μs)/μ. For A d k ≫ sqrt(μ), a → μ and b → 0:
+// a Newtonian fluid with a pressure-dependent stress, whose short waves decay as −η k²/ρ.
+inline FrozenState nonlocal_frozen_state(const NonlocalFluidityLaw& law, double I, double p, double rho,
+                                         double rho_s, double d, double k) {
+  const double m = law.mu(I);
+  const double gamma_dot = I * std::sqrt(p / rho_s) / d;
+  const double eta = m * p / gamma_dot;
+  const double K = law.A * law.A * d * d * k * k + m;
+  FrozenState s = {rho, eta, m * (1.0 - 0.5 * (m - law.mu_s) / K), -eta * law.mu_s / K};
+  return s;
+}
+
 }  // namespace muI
 }  // namespace rheodrum
 

@@ -53,6 +53,10 @@ TeamGovernor::TeamGovernor(bool adapt, double window_seconds)
     : adapt_(adapt && thread_run_delay() >= 0 && others_cpu_seconds() >= 0), window_seconds_(window_seconds), policy_(omp_get_max_threads()),
       steps_by_team_(static_cast<std::size_t>(policy_.requested()) + 1, 0) {}
 
+TeamGovernor::~TeamGovernor() {
+  if (policy_.team() != policy_.requested()) omp_set_num_threads(policy_.requested());
+}
+
 std::int64_t TeamGovernor::steps_to_window_end() const {
   constexpr std::int64_t unlimited = std::int64_t(1) << 40;
   if (!adapt_ || policy_.requested() == 1 || window_start_ < 0 || window_steps_ == 0) return unlimited;

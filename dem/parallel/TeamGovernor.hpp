@@ -16,6 +16,10 @@ class TeamGovernor {
  public:
   // The team requested is omp_get_max_threads() now; adapt false keeps it whatever happens.
   explicit TeamGovernor(bool adapt, double window_seconds = 0.2);
+  // The team as requested again (a sweep's next speed starts with every thread).
+  ~TeamGovernor();
+  TeamGovernor(const TeamGovernor&) = delete;
+  TeamGovernor& operator=(const TeamGovernor&) = delete;
 
   // Between two calls of the stepping, after `steps` more steps: at the end of a window,
   // measures it, decides the next team and sets it (omp_set_num_threads). True if the team

@@ -164,3 +164,37 @@ TEST(NonlocalFluidity, DynamicFormStopsALayerThinnerThanHStop) {
     EXPECT_NEAR(0.5 * (lo + hi) / hs, 1.0, 0.02) << "tan theta = " << tan_theta;
   }
 }
+
+// The frozen-coefficient growth rate (SPEC §6) of NGF against its local limit, on the same
+// states: the local limit (A = 0) is the linearised Jop law's, ill-posed at low I with growth
+// ∝ k²; with A > 0 the growth is bounded over k and short waves decay as a Newtonian fluid's.
+TEST(NonlocalFluidity, ShortWavesAreBoundedWhereTheLocalLawGrowsAsKSquared) {
+  NonlocalFluidityLaw law = NonlocalFluidityLaw::literature();
+  const double p = 1000.0, rho = 1500.0;
+  const double I = 1e-3;  // creeping: the local law is ill-posed here
+  const double m = law.mu(I), nu_local = (m - law.mu_s) / m;
+  {
+    NonlocalFluidityLaw local = law;
+    local.A = 0.0;
+    const FrozenState s = nonlocal_frozen_state(local, I, p, rho, rho_s, d, 1e4);
+    EXPECT_NEAR(s.a, m * (1 - 0.5 * nu_local), 1e-12);
+    EXPECT_NEAR(s.b, s.eta * (nu_local - 1), 1e-9 * s.eta);
+    const double g1 = max_growth_rate(s, 1e3), g2 = max_growth_rate(nonlocal_frozen_state(local, I, p, rho, rho_s, d, 2e3), 2e3);
+    ASSERT_GT(g1, 0.0) << "the local limit must be ill-posed at I = " << I;
+    EXPECT_NEAR(g2 / g1, 4.0, 1e-9);
+  }
+  double largest = -1e300, at = 0;
+  for (double kd = 1e-3; kd < 1e3; kd *= 1.1) {
+    const double k = kd / d;
+    const double g = max_growth_rate(nonlocal_frozen_state(law, I, p, rho, rho_s, d, k), k, 401);
+    if (g > largest) largest = g, at = kd;
+  }
+  EXPECT_GT(largest, 0.0) << "NGF keeps the long waves' growth of the local law";
+  EXPECT_LT(at, 10.0) << "the fastest growth must be at a finite wavenumber";
+  // Short waves decay at the rate of a Newtonian fluid of viscosity η, at 45° too (where the
+  // local law's N(0) = ν is small).
+  const double k = 100.0 / d;
+  const FrozenState s = nonlocal_frozen_state(law, I, p, rho, rho_s, d, k);
+  EXPECT_LT(max_growth_rate(s, k), 0.0);
+  EXPECT_NEAR(growth_rate(s, k / std::sqrt(2.0), k / std::sqrt(2.0)) / (-s.eta * k * k / rho), 1.0, 1e-3);
+}

@@ -185,6 +185,28 @@ TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
   omp_set_num_threads(was);
 }
 
+TEST(TeamGovernor, ARunEndsWithTheTeamItWasGiven) {
+  // A sweep runs its speeds one after another in one process: each must start with every
+  // thread, whatever the last one gave up.
+  if (TeamGovernor::thread_run_delay() < 0 || TeamGovernor::others_cpu_seconds() < 0)
+    GTEST_SKIP() << "no /proc/thread-self/schedstat or /proc/stat here";
+  const int was = omp_get_max_threads();
+  omp_set_dynamic(0);
+  omp_set_num_threads(2);
+  {
+    TeamGovernor g(true, window);
+    Competitors busy;
+    g.after_steps(0);
+    for (double until = omp_get_wtime() + 10.0; omp_get_wtime() < until && g.team() != 1;) {
+      team_steps(0.05);
+      g.after_steps(1);
+    }
+    ASSERT_EQ(omp_get_max_threads(), 1) << "the test needs a team that gave up a thread";
+  }
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  omp_set_num_threads(was);
+}
+
 TEST(TeamGovernor, AFixedTeamStaysWhateverHappens) {
   const int was = omp_get_max_threads();
   omp_set_num_threads(2);
