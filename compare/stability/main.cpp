@@ -1,14 +1,19 @@
 // `stability`: numerical growth rates of the linearised μ(I) equations with PETSc/SLEPc (SPEC §6).
 //   stability state --law JopMuI --coefficients FILE --I 0.01 [--p 1000] [--levels 8,16,32]
 //   stability map dem.h5 --law JopMuI --coefficients FILE [-o stability.h5] [--levels 8,16]
+//   stability dispersion --coefficients FILE --I 0.001 [--p 1000] [--A 0.48] [-o table.tsv]
 // For a frozen uniform state (a law at I and p, with a regularisation) on a periodic box of side
 // --box bead diameters, the largest growth rate at each grid level: bounded where the state is
 // well-posed (C < 0), growing as the square of the largest resolved wavenumber where it is not.
+// `dispersion`: the short-wave growth rate against k of the Jop law and of the non-local
+// fluidity built on it (μs = μ₁, μ₂, I₀ of the file's JopMuICoeffs, and A) on the same state,
+// from the frozen-coefficient formulas of MuILaws.hpp (no eigen solve).
 #include <CLI/CLI.hpp>
 #include <slepcsys.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -54,6 +59,43 @@ GranularMaterial material(const std::string& law, const std::string& file, const
   return m;
 }
 
+// The largest growth rate over orientations at each k d in [1e-2, 1e2] of the Jop law (frozen at
+// I, p) and of NGF on its coefficients; a table on stdout, and in `out` if given.
+int dispersion(const std::string& file, double I, double p, double A, const std::string& out) {
+  try {
+    const auto laws = read_coefficient_file(file);
+    const auto it = laws.find("JopMuI");
+    if (it == laws.end()) throw std::runtime_error(file + ": no JopMuICoeffs (the non-local law is built on them)");
+    GranularMaterial jop{make_law("JopMuI", it->second)};
+    const muI::NonlocalFluidityLaw ngf = {it->second.at("mu1"), it->second.at("mu2"), it->second.at("I0"), A};
+    const muI::FrozenState local = frozen(jop, I, p);
+    std::string table = "k_d\tk_per_m\tgrowth_JopMuI\tgrowth_nonlocalFluidity\n";
+    for (int e = 0; e <= 80; ++e) {
+      const double kd = std::pow(10.0, -2.0 + 0.05 * e), k = kd / jop.d;
+      const muI::FrozenState nl = muI::nonlocal_frozen_state(ngf, I, p, jop.rho, jop.rho_p, jop.d, k);
+      char line[160];
+      std::snprintf(line, sizeof line, "%.6g\t%.6g\t%.6g\t%.6g\n", kd, k, muI::max_growth_rate(local, k, 721),
+                    muI::max_growth_rate(nl, k, 721));
+      table += line;
+    }
+    std::printf("# growth rate [1/s] against k at I = %g, p = %g Pa: JopMuI (C = %.3g, %s) and nonlocalFluidity "
+                "(A = %g, xi = %.3g d)\n%s", I, p, jop.law.wellposedness(I),
+                jop.law.wellposedness(I) > 0 ? "ill-posed" : "well-posed", A,
+                ngf.cooperativity_length(ngf.mu(I), 1.0), table.c_str());
+    if (!out.empty()) {
+      std::ofstream f(out + ".tmp");
+      f << table;
+      if (!f.flush()) throw std::runtime_error(out + ": cannot write");
+      f.close();
+      commit_file(out + ".tmp", out);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stability: error: %s\n", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,6 +116,14 @@ int main(int argc, char** argv) {
     c->add_option("--box", box, "Periodic box side in bead diameters")->check(CLI::PositiveNumber)->capture_default_str();
     c->add_option("--levels", levels, "Grid sizes N (map: the last two)")->delimiter(',')->check(CLI::Range(4, 256));
   }
+  double A = 0.48;
+  CLI::App* disp = app.add_subcommand("dispersion", "Growth rate against k: the Jop law and the non-local fluidity on it");
+  disp->add_option("--coefficients", coeffs, "OpenFOAM coefficient file with JopMuICoeffs")->required()
+      ->check(CLI::ExistingFile);
+  disp->add_option("--I", I, "Inertial number")->check(CLI::PositiveNumber)->capture_default_str();
+  disp->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
+  disp->add_option("--A", A, "The non-local amplitude A")->check(CLI::NonNegativeNumber)->capture_default_str();
+  disp->add_option("-o,--out", out, "Table (TSV)");
   CLI::App* st = app.get_subcommand("state");
   st->add_option("--I", I, "Inertial number")->check(CLI::PositiveNumber)->capture_default_str();
   st->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
@@ -82,6 +132,7 @@ int main(int argc, char** argv) {
   mp->add_option("--run", run, "Run (group) of dem.h5; default: the only one");
   mp->add_option("-o,--out", out, "Output HDF5")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (disp->parsed()) return dispersion(coeffs, I, p, A, disp->count("--out") ? out : "");
   if (SlepcInitializeNoArguments()) return 1;
   int rc = 0;
   try {

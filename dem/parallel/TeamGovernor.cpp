@@ -59,7 +59,12 @@ TeamGovernor::~TeamGovernor() {
 
 std::int64_t TeamGovernor::steps_to_window_end() const {
   constexpr std::int64_t unlimited = std::int64_t(1) << 40;
-  if (!adapt_ || policy_.requested() == 1 || window_start_ < 0 || window_steps_ == 0) return unlimited;
+  if (!adapt_ || policy_.requested() == 1) return unlimited;
+  if (window_start_ < 0 || window_steps_ == 0) {  // a window's start: at the last window's rate
+    constexpr std::int64_t probe = 16;               // (the first: a few steps to measure it)
+    return steps_per_second_ > 0 ? std::max<std::int64_t>(1, static_cast<std::int64_t>(window_seconds_ * steps_per_second_))
+                                 : probe;
+  }
   const double elapsed = omp_get_wtime() - window_start_;
   const double left = window_seconds_ - elapsed;
   if (left <= 0 || elapsed <= 0) return 1;
@@ -81,6 +86,7 @@ bool TeamGovernor::after_steps(std::int64_t steps) {
   if (now - window_start_ < window_seconds_) return false;
   const double others = others_cpu_seconds();
   last_ = {now - window_start_, team_run_delay(policy_.team()), std::max(0.0, others - others_start_)};
+  steps_per_second_ = static_cast<double>(window_steps_) / last_.wall_seconds;
   others_start_ = others;
   const int before = policy_.settled();
   const int team = policy_.decide(last_);

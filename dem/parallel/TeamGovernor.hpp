@@ -53,6 +53,7 @@ class TeamGovernor {
   TeamPolicy policy_;
   double window_start_ = -1, others_start_ = 0;
   std::int64_t window_steps_ = 0;  // steps since the window started
+  double steps_per_second_ = 0;     // of the last window
   TeamWindow last_;
   std::vector<std::int64_t> steps_by_team_;
 };
