@@ -11,7 +11,6 @@ add_executable(dem_tests
   dem/test_homogeniser.cpp
   dem/test_thread_ranges.cpp
   dem/test_team_barrier.cpp
-  dem/test_team_policy.cpp
   dem/test_advance.cpp
   dem/test_pair_loops.cpp
   dem/test_spatial_order.cpp
@@ -29,6 +28,12 @@ include(GoogleTest)
 # One OpenMP thread per test: ctest runs tests side by side, and oversubscribed OpenMP spins.
 # (The thread-count test asks for 2 threads explicitly.)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The team's size on shared cores: these tests make the competition themselves, and a test beside
+# them would be one more competitor that never leaves; so each runs alone.
+add_executable(dem_team_tests dem/test_team_policy.cpp)
+target_link_libraries(dem_team_tests PRIVATE rheodrum_engine GTest::gtest_main)
+gtest_discover_tests(dem_team_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
 add_executable(compare_tests compare/test_fits.cpp compare/test_figures.cpp compare/test_compare.cpp)
 target_link_libraries(compare_tests PRIVATE rheodrum_compare GTest::gtest_main)
