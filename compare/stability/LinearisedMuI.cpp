@@ -24,6 +24,7 @@ struct Grid {
   PetscInt u(PetscInt i, PetscInt j) const { return wrap(j) * N + wrap(i); }
   PetscInt v(PetscInt i, PetscInt j) const { return N * N + wrap(j) * N + wrap(i); }
   PetscInt p(PetscInt i, PetscInt j) const { return 2 * N * N + wrap(j) * N + wrap(i); }
+  PetscInt g(PetscInt i, PetscInt j) const { return 3 * N * N + wrap(j) * N + wrap(i); }  // δg, with a fluidity
 };
 
 // A sparse row under construction: column → coefficient (duplicates add up).
@@ -35,11 +36,13 @@ void put(Mat M, PetscInt row, const Row& r) {
 }
 }  // namespace
 
-void assemble(const muI::FrozenState& s, PetscInt N, double L, StabilityProblem& out) {
+void assemble(const muI::FrozenState& s, PetscInt N, double L, StabilityProblem& out,
+              const muI::FluidityCoupling* fluidity) {
   if (N < 4) throw std::invalid_argument("stability: the grid needs N >= 4");
   const Grid g{N};
   const double h = L / static_cast<double>(N), ih = 1.0 / h, ih2 = ih * ih;
-  const PetscInt n = 3 * N * N;
+  const PetscInt n = (fluidity ? 4 : 3) * N * N;
+  const double into_stress = fluidity ? fluidity->into_stress : 0.0;
   out.N = N, out.L = L;
   MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 40, nullptr, &out.A);
   MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 1, nullptr, &out.B);
@@ -53,12 +56,14 @@ void assemble(const muI::FrozenState& s, PetscInt N, double L, StabilityProblem&
         r[g.u(ci + 1, cj)] += w * dux, r[g.u(ci, cj)] -= w * dux;
         r[g.v(ci, cj + 1)] += w * dvy, r[g.v(ci, cj)] -= w * dvy;
         r[g.p(ci, cj)] += w * a;
+        if (fluidity) r[g.g(ci, cj)] -= w * into_stress;
       };
       auto tau22 = [&](PetscInt ci, PetscInt cj, double w, Row& r) {
         const double dvy = (2 * eta + b) * ih, dux = -b * ih;
         r[g.v(ci, cj + 1)] += w * dvy, r[g.v(ci, cj)] -= w * dvy;
         r[g.u(ci + 1, cj)] += w * dux, r[g.u(ci, cj)] -= w * dux;
         r[g.p(ci, cj)] -= w * a;
+        if (fluidity) r[g.g(ci, cj)] += w * into_stress;
       };
       auto tau12 = [&](PetscInt ki, PetscInt kj, double w, Row& r) {  // corner (ki h, kj h)
         r[g.u(ki, kj)] += w * eta * ih, r[g.u(ki, kj - 1)] -= w * eta * ih;
@@ -86,17 +91,27 @@ void assemble(const muI::FrozenState& s, PetscInt N, double L, StabilityProblem&
         rc[g.u(i + 1, j)] += ih, rc[g.u(i, j)] -= ih, rc[g.v(i, j + 1)] += ih, rc[g.v(i, j)] -= ih;
       }
       put(out.A, g.p(i, j), rc);
+      if (fluidity) {  // no time derivative: the fluidity follows the flow at once (no B entry)
+        const muI::FluidityCoupling& f = *fluidity;
+        Row rg;
+        rg[g.g(i + 1, j)] += f.diffusion * ih2, rg[g.g(i - 1, j)] += f.diffusion * ih2;
+        rg[g.g(i, j + 1)] += f.diffusion * ih2, rg[g.g(i, j - 1)] += f.diffusion * ih2;
+        rg[g.g(i, j)] -= 4 * f.diffusion * ih2 + f.uptake;
+        rg[g.u(i + 1, j)] += f.from_strain * ih, rg[g.u(i, j)] -= f.from_strain * ih;
+        rg[g.v(i, j + 1)] -= f.from_strain * ih, rg[g.v(i, j)] += f.from_strain * ih;
+        rg[g.p(i, j)] += f.from_pressure;
+        put(out.A, g.g(i, j), rg);
+      }
     }
-  (void)ih2;
   MatAssemblyBegin(out.A, MAT_FINAL_ASSEMBLY), MatAssemblyEnd(out.A, MAT_FINAL_ASSEMBLY);
   MatAssemblyBegin(out.B, MAT_FINAL_ASSEMBLY), MatAssemblyEnd(out.B, MAT_FINAL_ASSEMBLY);
 }
 
 // The largest real part among the eigenvalues of A x = λ B x nearest a target beyond the
 // short-wave bound, leaving out the neutral uniform-flow modes (λ = 0).
-double numerical_max_growth_rate(const muI::FrozenState& s, PetscInt N, double L) {
+double numerical_max_growth_rate(const muI::FrozenState& s, PetscInt N, double L, const muI::FluidityCoupling* fluidity) {
   StabilityProblem prob;
-  assemble(s, N, L, prob);
+  assemble(s, N, L, prob, fluidity);
   const double kmax = M_PI * static_cast<double>(N) / L;
   const double scale = s.eta * kmax * kmax / s.rho;
   EPS eps;
@@ -139,14 +154,16 @@ double numerical_max_growth_rate(const muI::FrozenState& s, PetscInt N, double L
 }
 
 
-double discrete_max_growth_rate(const muI::FrozenState& s, PetscInt N, double L) {
+double discrete_max_growth_rate(const muI::FrozenState& s, PetscInt N, double L, const muI::FluidityCoupling* fluidity) {
   const double h = L / static_cast<double>(N);
   double best = -INFINITY;
   for (PetscInt my = -N / 2 + 1; my <= N / 2; ++my)
     for (PetscInt mx = -N / 2 + 1; mx <= N / 2; ++mx) {
       if (mx == 0 && my == 0) continue;
       const double kx = 2 * M_PI * static_cast<double>(mx) / L, ky = 2 * M_PI * static_cast<double>(my) / L;
-      best = std::max(best, muI::growth_rate(s, 2 / h * std::sin(0.5 * kx * h), 2 / h * std::sin(0.5 * ky * h)));
+      const double qx = 2 / h * std::sin(0.5 * kx * h), qy = 2 / h * std::sin(0.5 * ky * h);
+      const muI::FrozenState at = fluidity ? muI::eliminate_fluidity({s, *fluidity}, std::hypot(qx, qy)) : s;
+      best = std::max(best, muI::growth_rate(at, qx, qy));
     }
   return best;
 }

@@ -1,5 +1,5 @@
 // `stability`: numerical growth rates of the linearised μ(I) equations with PETSc/SLEPc (SPEC §6).
-//   stability state --law JopMuI --coefficients FILE --I 0.01 [--p 1000] [--levels 8,16,32]
+//   stability state --law JopMuI --coefficients FILE --I 0.01 [--p 1000] [--levels 8,16,32] [--nonlocal-A 0.48]
 //   stability map dem.h5 --law JopMuI --coefficients FILE [-o stability.h5] [--levels 8,16]
 //   stability dispersion --coefficients FILE --I 0.001 [--p 1000] [--A 0.48] [-o table.tsv]
 // For a frozen uniform state (a law at I and p, with a regularisation) on a periodic box of side
@@ -125,6 +125,10 @@ int main(int argc, char** argv) {
   disp->add_option("--A", A, "The non-local amplitude A")->check(CLI::NonNegativeNumber)->capture_default_str();
   disp->add_option("-o,--out", out, "Table (TSV)");
   CLI::App* st = app.get_subcommand("state");
+  double nonlocal_A = -1;
+  st->add_option("--nonlocal-A", nonlocal_A,
+                 "The non-local fluidity with this A on the file's JopMuICoeffs instead of --law (its fluidity "
+                 "an unknown of the eigenproblem)")->check(CLI::NonNegativeNumber);
   st->add_option("--I", I, "Inertial number")->check(CLI::PositiveNumber)->capture_default_str();
   st->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
   CLI::App* mp = app.get_subcommand("map");
@@ -137,7 +141,24 @@ int main(int argc, char** argv) {
   int rc = 0;
   try {
     GranularMaterial m = material(law, coeffs, reg, nu_max, gmin);
-    if (st->parsed()) {
+    if (st->parsed() && nonlocal_A >= 0) {
+      // The non-local fluidity on the law's Jop coefficients, δg an unknown of the eigenproblem.
+      const auto laws = read_coefficient_file(coeffs);
+      const auto& c = laws.at("JopMuI");
+      const muI::NonlocalFluidityLaw ngf = {c.at("mu1"), c.at("mu2"), c.at("I0"), nonlocal_A};
+      const muI::NonlocalFrozenState s = muI::nonlocal_linearisation(ngf, I, p, m.rho, m.rho_p, m.d);
+      const double L = box * m.d;
+      std::printf("nonlocalFluidity on JopMuI's coefficients, A = %g, at I = %g, p = %g Pa: xi = %.3g d\n", nonlocal_A, I,
+                  p, ngf.cooperativity_length(ngf.mu(I), 1.0));
+      std::printf("%6s %12s %16s %16s %8s\n", "N", "k_max [1/m]", "numerical [1/s]", "discrete theory", "ratio");
+      double prev = NAN;
+      for (int N : levels) {
+        const double g = numerical_max_growth_rate(s.base, N, L, &s.fluidity);
+        std::printf("%6d %12.4g %16.6g %16.6g %8.3f\n", N, M_PI * N / L, g,
+                    discrete_max_growth_rate(s.base, N, L, &s.fluidity), g / prev);
+        prev = g;
+      }
+    } else if (st->parsed()) {
       const double L = box * m.d;
       const muI::FrozenState s = frozen(m, I, p);
       std::printf("%s at I = %g, p = %g Pa (%s): eta = %.4g Pa s, a = %.4g, b = %.4g Pa s; C(I) = %.4g (%s)\n",

@@ -279,22 +279,48 @@ struct NonlocalFluidityLaw {
   }
 };
 
-// The frozen state of NGF at (I, p) for perturbations of wavenumber k (SPEC §6's analysis, the
-// fluidity following the flow at once, i.e. the steady form or t₀ λ ≪ K): perturbing τ = 2 (p/g) D
-// and the fluidity equation about the homogeneous state g = g_loc(μ, p), μ = μs + b I, gives the
-// local laws' form δτ = 2η δD + S (a δp + b S:δD) with
-//   a = μ (1 − (μ − μs)/(2K)),  b = −η μs / K,  K = A² d² k² + μ
-// (both forms of the fluidity equation linearise alike there). At A = 0, K = μ: the linearised
-// Jop law's a = μ(1 − ν/2), b = η(ν − 1), ν = (μ − μs)/μ. For A d k ≫ sqrt(μ), a → μ and b → 0:
-// a Newtonian fluid with a pressure-dependent stress, whose short waves decay as −η k²/ρ.
-inline FrozenState nonlocal_frozen_state(const NonlocalFluidityLaw& law, double I, double p, double rho,
-                                         double rho_s, double d, double k) {
+// NGF linearised about its homogeneous state g = g_loc(μ, p), μ = μs + b I (SPEC §6's frozen
+// state, the fluidity following the flow at once: the steady form, or t₀ λ ≪ K; both forms of the
+// fluidity equation linearise alike there). Perturbing τ = 2 (p/g) D and the fluidity equation:
+//   δτ = 2η δD + S (μ δp − into_stress δg),
+//   diffusion ∇²δg − uptake δg + from_strain S:δD + from_pressure δp = 0,
+// with into_stress = μη, diffusion = A² d², uptake = μ, from_strain = μs/μ,
+// from_pressure = (μ − μs) g/(2p). The base state (a = μ, b = 0) and this coupling are what the
+// eigenproblem with the fluidity as an unknown assembles (compare/stability).
+struct FluidityCoupling {
+  double into_stress, diffusion, uptake, from_strain, from_pressure;
+};
+struct NonlocalFrozenState {
+  FrozenState base;  // the stress without the fluidity's part
+  FluidityCoupling fluidity;
+};
+inline NonlocalFrozenState nonlocal_linearisation(const NonlocalFluidityLaw& law, double I, double p, double rho,
+                                                  double rho_s, double d) {
   const double m = law.mu(I);
   const double gamma_dot = I * std::sqrt(p / rho_s) / d;
-  const double eta = m * p / gamma_dot;
-  const double K = law.A * law.A * d * d * k * k + m;
-  FrozenState s = {rho, eta, m * (1.0 - 0.5 * (m - law.mu_s) / K), -eta * law.mu_s / K};
+  const double eta = m * p / gamma_dot, g = gamma_dot / m;
+  NonlocalFrozenState s = {{rho, eta, m, 0.0},
+                           {m * eta, law.A * law.A * d * d, m, law.mu_s / m, (m - law.mu_s) * g / (2.0 * p)}};
   return s;
+}
+
+// The same with δg eliminated for a wave of wavenumber k (δg = (from_strain S:δD + from_pressure
+// δp)/K, K = diffusion k² + uptake): the local laws' form with
+//   a = μ (1 − (μ − μs)/(2K)),  b = −η μs / K.
+// At A = 0, K = μ: the linearised Jop law's a = μ(1 − ν/2), b = η(ν − 1), ν = (μ − μs)/μ. For
+// A d k ≫ sqrt(μ), a → μ and b → 0: a Newtonian fluid with a pressure-dependent stress, whose
+// short waves decay as −η k²/ρ.
+inline FrozenState eliminate_fluidity(const NonlocalFrozenState& s, double k) {
+  const FluidityCoupling& f = s.fluidity;
+  const double K = f.diffusion * k * k + f.uptake;
+  FrozenState out = s.base;
+  out.a -= f.into_stress * f.from_pressure / K;
+  out.b -= f.into_stress * f.from_strain / K;
+  return out;
+}
+inline FrozenState nonlocal_frozen_state(const NonlocalFluidityLaw& law, double I, double p, double rho,
+                                         double rho_s, double d, double k) {
+  return eliminate_fluidity(nonlocal_linearisation(law, I, p, rho, rho_s, d), k);
 }
 
 }  // namespace muI

@@ -57,3 +57,27 @@ TEST(Stability, IllPosedStateGrowsAsKSquared) {
   // modified-wavenumber factor (2/π)² at the grid scale).
   for (int N : {8, 16, 32}) EXPECT_GT(numerical_max_growth_rate(s, N, L), 0.3 * muI::max_growth_rate(s, M_PI * N / L)) << N;
 }
+
+// The non-local fluidity with δg as an unknown of the eigenproblem: the SLEPc rate equals the
+// discrete theory (δg eliminated at the modified wavenumber), and where the Jop law is ill-posed
+// (I = 0.001) the rates stay bounded under refinement instead of growing × 4.
+TEST(Stability, NonlocalFluidityIsBoundedWhereJopGrows) {
+  const muI::NonlocalFluidityLaw law = muI::NonlocalFluidityLaw::literature();
+  const muI::NonlocalFrozenState s = muI::nonlocal_linearisation(law, 0.001, 1000.0, 1500.0, 2500.0, 0.003);
+  double prev = 0;
+  for (int N : {8, 16, 32}) {
+    const double g = numerical_max_growth_rate(s.base, N, L, &s.fluidity);
+    EXPECT_NEAR(g, discrete_max_growth_rate(s.base, N, L, &s.fluidity), 1e-6 * std::abs(g)) << N;
+    if (prev != 0) {
+      EXPECT_LT(g / prev, 1.1) << N << ": growing with refinement";
+    }
+    prev = g;
+  }
+  // The same state's local limit grows × 4 per refinement.
+  muI::NonlocalFluidityLaw local = law;
+  local.A = 0.0;
+  const muI::NonlocalFrozenState l = muI::nonlocal_linearisation(local, 0.001, 1000.0, 1500.0, 2500.0, 0.003);
+  const double g16 = numerical_max_growth_rate(l.base, 16, L, &l.fluidity), g32 = numerical_max_growth_rate(l.base, 32, L, &l.fluidity);
+  EXPECT_GT(g16, 0.0);
+  EXPECT_NEAR(g32 / g16, 4.0, 0.05);
+}
