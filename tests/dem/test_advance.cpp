@@ -29,6 +29,21 @@ System filled_drum() {
 
 using test::same_bits;
 
+// Two runs of the same drum, through list rebuilds, to the bit.
+void expect_same_state(const System& one, const System& other) {
+  ASSERT_GE(one.neighbours().rebuild_count(), 5u) << "the test needs list rebuilds";
+  const ParticleData &a = one.particles(), &b = other.particles();
+  EXPECT_TRUE(same_bits(a.id, b.id));
+  EXPECT_TRUE(same_bits(a.position, b.position));
+  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+  EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
+  EXPECT_TRUE(same_bits(a.force, b.force));
+  EXPECT_TRUE(same_bits(a.torque, b.torque));
+  EXPECT_TRUE(same_bits(one.neighbours().springs(), other.neighbours().springs()));
+  EXPECT_TRUE(same_bits(one.wall_springs(), other.wall_springs()));
+  EXPECT_EQ(one.energies().total(), other.energies().total());
+}
+
 TEST(Advance, ManyStepsAtOnceGiveTheBitsOfSingleSteps) {
   const int steps = 3000;  // the beads fall off the lattice: contacts, rebuilds
   System one = filled_drum(), many = filled_drum();
@@ -40,17 +55,7 @@ TEST(Advance, ManyStepsAtOnceGiveTheBitsOfSingleSteps) {
     done += n;
   }
   ASSERT_EQ(many.step_count(), steps);
-  ASSERT_GE(one.neighbours().rebuild_count(), 5u) << "the test needs list rebuilds";
-  const ParticleData &a = one.particles(), &b = many.particles();
-  EXPECT_TRUE(same_bits(a.id, b.id));
-  EXPECT_TRUE(same_bits(a.position, b.position));
-  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-  EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-  EXPECT_TRUE(same_bits(a.force, b.force));
-  EXPECT_TRUE(same_bits(a.torque, b.torque));
-  EXPECT_TRUE(same_bits(one.neighbours().springs(), many.neighbours().springs()));
-  EXPECT_TRUE(same_bits(one.wall_springs(), many.wall_springs()));
-  EXPECT_EQ(one.energies().total(), many.energies().total());
+  expect_same_state(one, many);
 }
 
 TEST(Advance, ATeamThatChangesBetweenAdvancesGivesTheBitsOfOneThread) {
@@ -69,14 +74,7 @@ TEST(Advance, ATeamThatChangesBetweenAdvancesGivesTheBitsOfOneThread) {
     done += n;
   }
   omp_set_num_threads(was);
-  ASSERT_GE(one.neighbours().rebuild_count(), 5u) << "the test needs list rebuilds";
-  const ParticleData &a = one.particles(), &b = changing.particles();
-  EXPECT_TRUE(same_bits(a.id, b.id));
-  EXPECT_TRUE(same_bits(a.position, b.position));
-  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
-  EXPECT_TRUE(same_bits(a.angular_velocity, b.angular_velocity));
-  EXPECT_TRUE(same_bits(one.neighbours().springs(), changing.neighbours().springs()));
-  EXPECT_TRUE(same_bits(one.wall_springs(), changing.wall_springs()));
+  expect_same_state(one, changing);
 }
 
 // Beads in free flight, spinning, in a turning drum (weight only, no contact): the engine's fused

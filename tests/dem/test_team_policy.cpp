@@ -157,6 +157,18 @@ void team_steps(double seconds) {
   }
 }
 
+// Team steps under g for at most `seconds`, until a measured window leaves the team at
+// `until_team`; the team then.
+int run_until(TeamGovernor& g, double seconds, int until_team) {
+  const double until = omp_get_wtime() + seconds;
+  g.after_steps(0);
+  while (omp_get_wtime() < until && (g.team() != until_team || g.last_window().wall_seconds == 0)) {
+    team_steps(0.05);
+    g.after_steps(1);
+  }
+  return g.team();
+}
+
 TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
   if (TeamGovernor::thread_run_delay() < 0 || TeamGovernor::others_cpu_seconds() < 0)
     GTEST_SKIP() << "no /proc/thread-self/schedstat or /proc/stat here";
@@ -165,15 +177,7 @@ TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
   omp_set_num_threads(2);
   TeamGovernor g(true, window);
   ASSERT_TRUE(g.adapting());
-  const auto run_for = [&](double seconds, int until_team) {  // windows until the team is until_team
-    const double until = omp_get_wtime() + seconds;
-    g.after_steps(0);
-    while (omp_get_wtime() < until && (g.team() != until_team || g.last_window().wall_seconds == 0)) {
-      team_steps(0.05);
-      g.after_steps(1);
-    }
-    return g.team();
-  };
+  const auto run_for = [&](double seconds, int until_team) { return run_until(g, seconds, until_team); };
   {
     Competitors busy;
     EXPECT_EQ(run_for(10.0, 1), 1) << "the team waited " << g.last_window().waited_seconds << " s of "
@@ -196,11 +200,7 @@ TEST(TeamGovernor, ARunEndsWithTheTeamItWasGiven) {
   {
     TeamGovernor g(true, window);
     Competitors busy;
-    g.after_steps(0);
-    for (double until = omp_get_wtime() + 10.0; omp_get_wtime() < until && g.team() != 1;) {
-      team_steps(0.05);
-      g.after_steps(1);
-    }
+    run_until(g, 10.0, 1);
     ASSERT_EQ(omp_get_max_threads(), 1) << "the test needs a team that gave up a thread";
   }
   EXPECT_EQ(omp_get_max_threads(), 2);
