@@ -98,7 +98,7 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
                double rate) {
   const CaseConfig base = load_case(case_path, overrides);
   const auto n = static_cast<double>(base.resolved_bead_count());
-  double total = 0;
+  double total = 0, longest = 0;  // longest: every until-steady spin-up to its limit
   std::printf("%-10s %12s %12s %12s %16s\n", "speed", "settle", "spin-up", "sampling", "particle-steps");
   bool first = true;
   for (const double rpm : base.sweep_rpm) {
@@ -114,15 +114,25 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
                 c.spinup_until_steady ? (" (spin-up until steady: up to " +
                                          std::to_string(std::llround(c.spinup_max_time / c.dt)) + ")").c_str() : "");
     total += ps;
+    longest += c.spinup_until_steady
+                   ? n * static_cast<double>(settle + std::llround(c.spinup_max_time / c.dt) + sample)
+                   : ps;
     first = false;
   }
-  std::printf("total: %.4g particle-steps (%lld beads)\n", total, static_cast<long long>(n));
+  const bool range = longest > total;
+  std::printf("total: %.4g particle-steps (%lld beads)", total, static_cast<long long>(n));
+  if (range) std::printf("; %.4g if every spin-up lasts to its limit", longest);
+  std::printf("\n");
   if (rate <= 0 && std::filesystem::is_directory(out)) rate = logged_rate(out);
-  if (rate > 0)
-    std::printf("estimated wall time at %.3g particle-steps/s: %s (%.1f h)\n", rate,
-                format_duration(total / rate).c_str(), total / rate / 3600.0);
-  else
-    std::printf("no speed known: pass --rate R (particle-steps/s, e.g. from bench/dem-throughput)\n");
+  if (rate > 0) {
+    std::printf("estimated wall time at %.3g particle-steps/s: %s (%.1f h)", rate, format_duration(total / rate).c_str(),
+                total / rate / 3600.0);
+    if (range)
+      std::printf(" to %s (%.1f h)", format_duration(longest / rate).c_str(), longest / rate / 3600.0);
+    std::printf("\n");
+  } else {
+    std::printf("no speed known: pass --rate R (particle-steps/s, e.g. from bench/dem-long-run)\n");
+  }
   return 0;
 }
 
