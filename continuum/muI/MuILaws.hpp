@@ -266,9 +266,14 @@ struct NonlocalFluidityLaw {
     const double dm = std::fabs(mu_ - mu_s);
     return dm > 0.0 ? A * d / std::sqrt(dm) : HUGE_VAL;
   }
-  // The dynamic form's terms other than the diffusion: −(μs − μ) g − b μ sqrt(ρs d²/p) g².
+  // The dynamic form's terms other than the diffusion, growth g − saturation g²: growth = μ − μs,
+  // saturation = b μ sqrt(ρs d²/p).
+  double dynamic_growth(double mu_) const { return mu_ - mu_s; }
+  double dynamic_saturation(double mu_, double p, double rho_s, double d) const {
+    return b() * mu_ * std::sqrt(rho_s * d * d / p);
+  }
   double dynamic_source(double g, double mu_, double p, double rho_s, double d) const {
-    return -(mu_s - mu_) * g - b() * mu_ * std::sqrt(rho_s * d * d / p) * g * g;
+    return dynamic_growth(mu_) * g - dynamic_saturation(mu_, p, rho_s, d) * g * g;
   }
   double time_scale(double p, double rho_s, double d) const { return d * std::sqrt(rho_s / p); }
   // The thickness below which a layer on a rough slope (g = 0 at the base, no flux through the

@@ -64,24 +64,14 @@ inline Stencil diffusion(std::size_t i, std::size_t n, double D, double dy, cons
                          const FluidityBoundary& top) {
   const double k = D / (dy * dy);
   Stencil s = {k, -2.0 * k, k, 0.0};
-  if (i == 0) {
-    s.west = 0.0;
-    if (bottom.kind == FluidityBoundary::value) {
-      s.centre -= k;
-      s.constant += 2.0 * k * bottom.g;
-    } else {
-      s.centre += k;
-    }
-  }
-  if (i + 1 == n) {
-    s.east = 0.0;
-    if (top.kind == FluidityBoundary::value) {
-      s.centre -= k;
-      s.constant += 2.0 * k * top.g;
-    } else {
-      s.centre += k;
-    }
-  }
+  // The ghost cell's coefficient k moves onto the centre (and a constant).
+  const auto close = [&](double& neighbour, const FluidityBoundary& b) {
+    neighbour = 0.0;
+    s.centre += b.kind == FluidityBoundary::value ? -k : k;
+    if (b.kind == FluidityBoundary::value) s.constant += 2.0 * k * b.g;
+  };
+  if (i == 0) close(s.west, bottom);
+  if (i + 1 == n) close(s.east, top);
   return s;
 }
 }  // namespace detail
@@ -116,7 +106,7 @@ inline std::vector<double> dynamic_steady_fluidity(const NonlocalFluidityLaw& la
   const double D = law.A * law.A * layer.d * layer.d;
   if (dtau <= 0.0) {
     double fastest = 0.01;
-    for (std::size_t i = 0; i < n; ++i) fastest = std::fmax(fastest, layer.mu[i] - law.mu_s);
+    for (std::size_t i = 0; i < n; ++i) fastest = std::fmax(fastest, law.dynamic_growth(layer.mu[i]));
     dtau = 0.5 / fastest;
   }
   std::vector<double> a(n), b(n), c(n), r(n);
@@ -124,9 +114,9 @@ inline std::vector<double> dynamic_steady_fluidity(const NonlocalFluidityLaw& la
     for (std::size_t i = 0; i < n; ++i) {
       const detail::Stencil s = detail::diffusion(i, n, D, layer.dy(), bottom, top);
       const double mu = layer.mu[i];
-      const double quadratic = law.b() * mu * std::sqrt(layer.rho_s * layer.d * layer.d / layer.p[i]);
+      const double saturation = law.dynamic_saturation(mu, layer.p[i], layer.rho_s, layer.d);
       a[i] = -dtau * s.west;
-      b[i] = 1.0 - dtau * (s.centre - (law.mu_s - mu) - quadratic * std::fabs(g[i]));
+      b[i] = 1.0 - dtau * (s.centre + law.dynamic_growth(mu) - saturation * std::fabs(g[i]));
       c[i] = -dtau * s.east;
       r[i] = g[i] + dtau * s.constant;
     }

@@ -89,9 +89,11 @@ bool TeamGovernor::after_steps(std::int64_t steps) {
   steps_per_second_ = static_cast<double>(window_steps_) / last_.wall_seconds;
   others_start_ = others;
   const int before = policy_.settled();
-  const int team = policy_.decide(last_);
-  omp_set_num_threads(team);
-  team_run_delay(team);  // the baseline of the next window, for threads that were not in this one
+  const int was = policy_.team(), team = policy_.decide(last_);
+  if (team != was) {
+    omp_set_num_threads(team);
+    team_run_delay(team);  // the baseline of the next window, for threads that were not in this one
+  }
   window_start_ = omp_get_wtime();
   window_steps_ = 0;
   return policy_.settled() != before;

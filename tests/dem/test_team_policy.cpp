@@ -169,12 +169,20 @@ int run_until(TeamGovernor& g, double seconds, int until_team) {
   return g.team();
 }
 
-TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
-  if (TeamGovernor::thread_run_delay() < 0 || TeamGovernor::others_cpu_seconds() < 0)
-    GTEST_SKIP() << "no /proc/thread-self/schedstat or /proc/stat here";
-  const int was = omp_get_max_threads();
-  omp_set_dynamic(0);
-  omp_set_num_threads(2);
+// A team of two on a kernel that reports the waits; the caller's team back afterwards.
+class TeamOfTwo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (TeamGovernor::thread_run_delay() < 0 || TeamGovernor::others_cpu_seconds() < 0)
+      GTEST_SKIP() << "no /proc/thread-self/schedstat or /proc/stat here";
+    omp_set_dynamic(0);
+    omp_set_num_threads(2);
+  }
+  void TearDown() override { omp_set_num_threads(was_); }
+  const int was_ = omp_get_max_threads();
+};
+
+TEST_F(TeamOfTwo, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
   TeamGovernor g(true, window);
   ASSERT_TRUE(g.adapting());
   const auto run_for = [&](double seconds, int until_team) { return run_until(g, seconds, until_team); };
@@ -186,17 +194,11 @@ TEST(TeamGovernor, GivesUpAThreadBesideBusyProcessesAndTakesItBackWhenTheyEnd) {
     busy.end();
   }
   EXPECT_EQ(run_for(3 * TeamPolicy::last_probe, 2), 2) << "the team did not come back to 2 threads";
-  omp_set_num_threads(was);
 }
 
-TEST(TeamGovernor, ARunEndsWithTheTeamItWasGiven) {
+TEST_F(TeamOfTwo, ARunEndsWithTheTeamItWasGiven) {
   // A sweep runs its speeds one after another in one process: each must start with every
   // thread, whatever the last one gave up.
-  if (TeamGovernor::thread_run_delay() < 0 || TeamGovernor::others_cpu_seconds() < 0)
-    GTEST_SKIP() << "no /proc/thread-self/schedstat or /proc/stat here";
-  const int was = omp_get_max_threads();
-  omp_set_dynamic(0);
-  omp_set_num_threads(2);
   {
     TeamGovernor g(true, window);
     Competitors busy;
@@ -204,7 +206,6 @@ TEST(TeamGovernor, ARunEndsWithTheTeamItWasGiven) {
     ASSERT_EQ(omp_get_max_threads(), 1) << "the test needs a team that gave up a thread";
   }
   EXPECT_EQ(omp_get_max_threads(), 2);
-  omp_set_num_threads(was);
 }
 
 TEST(TeamGovernor, AFixedTeamStaysWhateverHappens) {
