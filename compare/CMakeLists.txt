@@ -22,3 +22,7 @@ target_link_libraries(rheodrum_stability PUBLIC PkgConfig::SLEPC MPI::MPI_C)
 add_executable(stability stability/main.cpp)
 target_link_libraries(stability PRIVATE rheodrum_stability rheodrum_compare CLI11::CLI11)
 install(TARGETS stability RUNTIME DESTINATION bin)
+
+# nonlocal-reference: the 1-D non-local fluidity solutions the OpenFOAM model is verified against.
+add_executable(nonlocal-reference nonlocal/main.cpp)
+target_link_libraries(nonlocal-reference PRIVATE rheodrum_compare CLI11::CLI11)

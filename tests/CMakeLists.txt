@@ -66,6 +66,10 @@ if(RHEODRUM_OPENFOAM_TESTS)
     add_test(NAME continuum.${case} COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/${case}/Allrun)
     set_tests_properties(continuum.${case} PROPERTIES TIMEOUT 900)
   endforeach()
+  # The non-local fluidity model against the 1-D reference: planar shear, local limit, h_stop.
+  add_test(NAME continuum.nonlocal-fluidity
+           COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/nonlocal-fluidity/Allrun $<TARGET_FILE:nonlocal-reference>)
+  set_tests_properties(continuum.nonlocal-fluidity PROPERTIES TIMEOUT 900)
   # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
   add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
   set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)

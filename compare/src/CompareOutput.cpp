@@ -208,7 +208,10 @@ void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const Dru
         {"alpha", &s.alpha}, {"p", &s.p}, {"I", &s.I}, {"regularised", &s.regularised}, {"C", &s.C}};
     for (const auto& [name, v] : fields) f.write(name, *v, {ny, nx});
     std::vector<double> cls(g.size());
-    for (std::size_t b = 0; b < cls.size(); ++b) cls[b] = s.alpha[b] > 0 ? posedness(s.C[b], s.regularised[b]) : kUnclassified;
+    const auto own = c.coefficients.find(c.law);
+    RuntimeLaw law;
+    if (own != c.coefficients.end()) law = make_law(c.law, own->second);
+    for (std::size_t b = 0; b < cls.size(); ++b) cls[b] = s.alpha[b] > 0 ? posedness(law, s.C[b], s.regularised[b]) : kUnclassified;
     f.write("posedness", cls, {ny, nx});
     f.attribute("posedness", "values", string("-1 unclassified, 0 well-posed, 1 ill-posed and unregularised, 2 regularised"));
   }

@@ -33,6 +33,11 @@ int posedness(double C, double regularised_fraction) {
   return C > 0 ? kIllposedUnregularised : kWellposed;
 }
 
+int posedness(const RuntimeLaw& law, double C, double regularised_fraction) {
+  if (law.bounded_short_waves && !bin_regularised(regularised_fraction) && std::isfinite(C)) return kWellposed;
+  return posedness(C, regularised_fraction);
+}
+
 const ErrorStats& PosednessSplit::operator[](int p) const {
   switch (p) {
     case kWellposed: return wellposed;
@@ -111,8 +116,8 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     if (dem_bed && !foam_bed) ++k.dem_bed_without_continuum;
     if (dem_bed && d.I[b] > 0) k.C_dem[b] = law.wellposedness(d.I[b]);
     if (foam_bed && k.bins.I[b] > 0) k.C_continuum[b] = law.wellposedness(k.bins.I[b]);
-    if (dem_bed) k.posedness_dem[b] = posedness(k.C_dem[b], foam_bed ? k.bins.regularised[b] : 0.0);
-    if (foam_bed) k.posedness_continuum[b] = posedness(k.C_continuum[b], k.bins.regularised[b]);
+    if (dem_bed) k.posedness_dem[b] = posedness(law, k.C_dem[b], foam_bed ? k.bins.regularised[b] : 0.0);
+    if (foam_bed) k.posedness_continuum[b] = posedness(law, k.C_continuum[b], k.bins.regularised[b]);
     if (!(dem_bed && foam_bed)) continue;
     k.compared[b] = 1;
     const double* v = &d.v[3 * b];
@@ -154,9 +159,9 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     LawIllposedness li{name};
     std::size_t dem_n = 0, dem_ill = 0, foam_n = 0, foam_ill = 0;
     for (std::size_t b = 0; b < nb; ++b) {
-      if (d.valid[b] == 1 && d.I[b] > 0) ++dem_n, dem_ill += l.wellposedness(d.I[b]) > 0;
+      if (d.valid[b] == 1 && d.I[b] > 0) ++dem_n, dem_ill += posedness(l, l.wellposedness(d.I[b]), 0.0) == kIllposedUnregularised;
       if (k.bins.alpha[b] >= c.options.bed_alpha && k.bins.I[b] > 0)
-        ++foam_n, foam_ill += posedness(l.wellposedness(k.bins.I[b]), k.bins.regularised[b]) == kIllposedUnregularised;
+        ++foam_n, foam_ill += posedness(l, l.wellposedness(k.bins.I[b]), k.bins.regularised[b]) == kIllposedUnregularised;
     }
     if (dem_n) li.dem_fraction = static_cast<double>(dem_ill) / static_cast<double>(dem_n);
     if (foam_n) li.continuum_fraction = static_cast<double>(foam_ill) / static_cast<double>(foam_n);

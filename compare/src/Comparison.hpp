@@ -11,6 +11,7 @@
 #include "ContinuumCells.hpp"
 #include "DemRun.hpp"
 #include "DrumMetrics.hpp"
+#include "LawCoefficients.hpp"
 
 namespace rheodrum {
 
@@ -41,6 +42,7 @@ enum Posedness : int { kUnclassified = -1, kWellposed = 0, kIllposedUnregularise
 const char* posedness_name(int p);
 bool bin_regularised(double regularised_fraction);  // any regularised material in the bin
 int posedness(double C, double regularised_fraction);
+int posedness(const RuntimeLaw& law, double C, double regularised_fraction);  // with the law's bounded_short_waves
 
 struct PosednessSplit {
   ErrorStats wellposed, illposed_unregularised, regularised;

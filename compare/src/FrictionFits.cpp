@@ -252,6 +252,17 @@ std::string openfoam_fragment(const FitReport& r) {
       o << "    " << m.parameters[q] << "    " << num(f.value[q]) << ";  // +- " << num(f.std_error[q]) << "\n";
     o << "}\n";
   }
+  // The non-local fluidity on the Jop fit (muS, mu2, I0 as Henann & Kamrin calibrate it) with the
+  // literature's A: the DEM's bins do not give A (its study sweeps it).
+  for (const auto& law : r.laws) {
+    if (law.model.name != muI::JopLaw::name() || !law.ok() || !continuum_unusable(law).empty()) continue;
+    const muI::NonlocalFluidityLaw ngf = muI::NonlocalFluidityLaw::literature();
+    const double* v = law.result.value.data();
+    o << muI::NonlocalFluidityLaw::name() << "Coeffs { " << muI::NonlocalFluidityLaw::coefficient(0) << " " << num(v[0])
+      << "; " << muI::NonlocalFluidityLaw::coefficient(1) << " " << num(v[1]) << "; "
+      << muI::NonlocalFluidityLaw::coefficient(2) << " " << num(v[2]) << "; " << muI::NonlocalFluidityLaw::coefficient(3)
+      << " " << num(ngf.A) << "; }  // muS, mu2, I0 of the Jop fit; A of Henann & Kamrin (2013)\n";
+  }
   return o.str();
 }
 

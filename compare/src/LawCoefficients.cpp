@@ -15,6 +15,11 @@ RuntimeLaw wrap(const Law& law) {
   return {Law::name(), [law](double I) { return law.mu(I); }, [law](double I) { return muI::nu(law, I); },
           [law](double I) { return muI::wellposedness(law, I); }};
 }
+RuntimeLaw wrap(const muI::NonlocalFluidityLaw& law) {
+  RuntimeLaw r = wrap<muI::NonlocalFluidityLaw>(law);
+  r.bounded_short_waves = law.A > 0;
+  return r;
+}
 
 // What compare needs of each law a continuum runs, from the law's own definition.
 struct KnownLaw {
@@ -30,7 +35,8 @@ std::pair<const std::string, KnownLaw> known() {
 }
 const std::map<std::string, KnownLaw>& known_laws() {
   static const std::map<std::string, KnownLaw> laws = {known<muI::JopLaw>(), known<muI::DaCruzLaw>(),
-                                                       known<muI::LogLinearLaw>(), known<muI::BarkerGrayLaw>()};
+                                                       known<muI::LogLinearLaw>(), known<muI::BarkerGrayLaw>(),
+                                                       known<muI::NonlocalFluidityLaw>()};
   return laws;
 }
 }  // namespace

@@ -16,6 +16,9 @@ const std::vector<std::string>& coefficient_names(const std::string& law);
 struct RuntimeLaw {
   std::string name;
   std::function<double(double)> mu, nu, wellposedness;  // μ(I), ν(I) = I μ'/μ and C(I)
+  // The non-local fluidity (A > 0): its short waves are bounded at every I (docs/stability.md),
+  // so C(I), here its local limit's, does not make it ill-posed.
+  bool bounded_short_waves = false;
 };
 
 // Throws naming the law and the missing entry.

@@ -256,6 +256,7 @@ struct NonlocalFluidityLaw {
   double b() const { return (mu2 - mu_s) / I0; }
   // The local law it reduces to where ξ is small against the flow's scale, and its inverse.
   double mu(double I) const { return mu_s + b() * I; }
+  double dmu_dI(double) const { return b(); }
   double local_inertial_number(double mu_) const { return mu_ > mu_s ? (mu_ - mu_s) / b() : 0.0; }
   // g_loc = γ̇_loc / μ, γ̇_loc = I_loc sqrt(p/ρs) / d  [1/s].
   double local_fluidity(double mu_, double p, double rho_s, double d) const {

@@ -183,8 +183,10 @@ inline PlanarShearResult planar_shear(const NonlocalFluidityLaw& law, double H, 
   return out;
 }
 
-// A layer of thickness H on a slope tan θ (y normal to the base): μ = tan θ, p = ρ_b g cos θ (H − y).
-inline Layer1D inclined_layer(double tan_theta, double H, std::size_t cells, double rho_bulk_g, double rho_s, double d) {
+// A layer of thickness H on a slope tan θ (y normal to the base): μ = tan θ,
+// p = p_top + ρ_b g cos θ (H − y), p_top the weight of any material above it (0: a free surface).
+inline Layer1D inclined_layer(double tan_theta, double H, std::size_t cells, double rho_bulk_g, double rho_s, double d,
+                              double p_top = 0.0) {
   Layer1D l;
   l.H = H;
   l.rho_s = rho_s;
@@ -192,7 +194,7 @@ inline Layer1D inclined_layer(double tan_theta, double H, std::size_t cells, dou
   l.mu.assign(cells, tan_theta);
   l.p.assign(cells, 0.0);
   const double cos_theta = 1.0 / std::sqrt(1.0 + tan_theta * tan_theta);
-  for (std::size_t i = 0; i < cells; ++i) l.p[i] = rho_bulk_g * cos_theta * (H - l.y(i));
+  for (std::size_t i = 0; i < cells; ++i) l.p[i] = p_top + rho_bulk_g * cos_theta * (H - l.y(i));
   return l;
 }
 

@@ -213,6 +213,21 @@ TEST(Compare, PosednessHasThreeClasses) {
   EXPECT_EQ(posedness(NAN, 0.0), kUnclassified);
 }
 
+// The non-local fluidity's C(I) is its local limit's (ill-posed at low I), but its short waves are
+// bounded for A > 0: well-posed unless regularised; at A = 0 it is the local linear law.
+TEST(Compare, NonlocalFluidityIsWellposedWhereItsLocalLimitIsNot) {
+  Coefficients c = {{"muS", 0.3819}, {"mu2", 0.6435}, {"I0", 0.278}, {"A", 0.48}};
+  const RuntimeLaw ngf = make_law("nonlocalFluidity", c);
+  const double C = ngf.wellposedness(1e-3);
+  ASSERT_GT(C, 0.0);
+  EXPECT_EQ(posedness(ngf, C, 0.0), kWellposed);
+  EXPECT_EQ(posedness(ngf, C, 0.2), kRegularised);
+  c["A"] = 0.0;
+  const RuntimeLaw local = make_law("nonlocalFluidity", c);
+  EXPECT_EQ(posedness(local, C, 0.0), kIllposedUnregularised);
+  EXPECT_EQ(posedness(local, -0.1, 0.0), kWellposed);
+}
+
 // The bottom of the synthetic bed (I → 1e-4) is ill-posed for Jop's law. Regularise half of those
 // bins (some only in part) and give them a large error: they must leave the ill-posed class on
 // both I's, its statistics and the change-point fit, and make up the regularised class.

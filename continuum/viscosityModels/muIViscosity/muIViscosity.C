@@ -46,15 +46,6 @@ struct VirtualLaw
 };
 }
 
-namespace
-{
-// A field the model computes and writes with the solution.
-Foam::IOobject output(const Foam::word& name, const Foam::volVectorField& U)
-{
-    return Foam::IOobject(name, U.time().timeName(), U.db(), Foam::IOobject::NO_READ, Foam::IOobject::AUTO_WRITE);
-}
-}
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::viscosityModels::muIViscosity::readCommon(const dictionary& dict)
@@ -112,7 +103,7 @@ void Foam::viscosityModels::muIViscosity::evaluate
 ) const
 {
     const scalar d = d_.value(), rhoP = rhoP_.value(), rho = rho_.value();
-    const scalar pMin = pMin_.value(), nuMax = nuMax_.value(), gMin = gammaDotMin_.value();
+    const scalar pMin = pMin_.value(), gMin = gammaDotMin_.value();
     const VirtualLaw law
     {
         [this](double x) { return muOf(x); },
@@ -137,15 +128,9 @@ void Foam::viscosityModels::muIViscosity::evaluate
                 << "mu(I) = " << mui << " <= 0 at I = " << max(Ii, IMin_)
                 << ": the law's coefficients give no friction there; raise IMin" << exit(FatalError);
         }
-        scalar nui = mui*pi/(rho*g);
-        if (nui > nuMax)
-        {
-            // The cap of viscosityCap, and the unavoidable one of the others.
-            nui = nuMax;
-            active = true;
-        }
-        // The mixture weighs this viscosity by alpha: undone for a granular interface.
-        nu[i] = interface_ == interfaceType::granular ? nui/max(alpha[i], alphaSmall_) : nui;
+        bool capped = false;
+        nu[i] = phaseViscosity(mui*pi/(rho*g), alpha[i], capped);
+        active = active || capped;
         I[i] = Ii;
         mu[i] = mui;
         regularised[i] = active ? 1 : 0;
@@ -154,41 +139,66 @@ void Foam::viscosityModels::muIViscosity::evaluate
 }
 
 
-void Foam::viscosityModels::muIViscosity::calcNu()
+Foam::IOobject Foam::viscosityModels::muIViscosity::writtenField(const word& name, const volVectorField& U)
 {
-    const volScalarField gammaDot(strainRate());
-    const bool havePressure = U_.db().foundObject<volScalarField>(pName_);
-    tmp<volScalarField> tp;
-    if (havePressure)
+    return IOobject(name, U.time().timeName(), U.db(), IOobject::NO_READ, IOobject::AUTO_WRITE);
+}
+
+
+Foam::scalar Foam::viscosityModels::muIViscosity::phaseViscosity
+(
+    const scalar nuGranular,
+    const scalar alpha,
+    bool& capped
+) const
+{
+    // The cap of viscosityCap, and the unavoidable one of the others.
+    capped = nuGranular > nuMax_.value();
+    const scalar nui = capped ? nuMax_.value() : nuGranular;
+    // The mixture weighs this viscosity by alpha: undone for a granular interface.
+    return interface_ == interfaceType::granular ? nui/max(alpha, alphaSmall_) : nui;
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::viscosityModels::muIViscosity::granularPressure() const
+{
+    if (!U_.db().foundObject<volScalarField>(pName_))
     {
-        tp = tmp<volScalarField>(U_.db().lookupObject<volScalarField>(pName_));
-    }
-    else
-    {
-        tp = tmp<volScalarField>::New
+        return tmp<volScalarField>::New
         (
             IOobject("pFloor", U_.time().timeName(), U_.db()),
             U_.mesh(),
             pMin_
         );
     }
-    if (pressure_ == pressureType::granular && havePressure && U_.db().foundObject<volScalarField>("gh"))
+    const volScalarField& p = U_.db().lookupObject<volScalarField>(pName_);
+    if (pressure_ == pressureType::granular && U_.db().foundObject<volScalarField>("gh"))
     {
-        tp = tp() - rhoAmbient_*U_.db().lookupObject<volScalarField>("gh");
+        return p - rhoAmbient_*U_.db().lookupObject<volScalarField>("gh");
     }
-    const volScalarField& p = tp();
-    tmp<volScalarField> talpha;
+    return tmp<volScalarField>(p);
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::viscosityModels::muIViscosity::phaseFraction() const
+{
     if (U_.db().foundObject<volScalarField>(alphaName_))
     {
-        talpha = tmp<volScalarField>(U_.db().lookupObject<volScalarField>(alphaName_));
+        return tmp<volScalarField>(U_.db().lookupObject<volScalarField>(alphaName_));
     }
-    else
-    {
-        talpha = tmp<volScalarField>::New
-        (
-            IOobject("alphaOne", U_.time().timeName(), U_.db()), U_.mesh(), dimensionedScalar("one", dimless, 1.0)
-        );
-    }
+    return tmp<volScalarField>::New
+    (
+        IOobject("alphaOne", U_.time().timeName(), U_.db()), U_.mesh(), dimensionedScalar("one", dimless, 1.0)
+    );
+}
+
+
+void Foam::viscosityModels::muIViscosity::calcNu()
+{
+    const volScalarField gammaDot(strainRate());
+    const tmp<volScalarField> tp(granularPressure());
+    const volScalarField& p = tp();
+    const tmp<volScalarField> talpha(phaseFraction());
     const volScalarField& alpha = talpha();
 
     evaluate
@@ -242,11 +252,11 @@ Foam::viscosityModels::muIViscosity::muIViscosity
     nuMax_("nuMax", dimViscosity, Zero),
     gammaDotMin_("gammaDotMin", dimless/dimTime, Zero),
     IMin_(1e-6),
-    nu_(output(name, U), U.mesh(), dimensionedScalar(dimViscosity, Zero)),
-    I_(output("I", U), U.mesh(), dimensionedScalar(dimless, Zero)),
-    mu_(output("muI", U), U.mesh(), dimensionedScalar(dimless, Zero)),
-    regularised_(output("muIRegularised", U), U.mesh(), dimensionedScalar(dimless, Zero)),
-    wellposedness_(output("muIWellposedness", U), U.mesh(), dimensionedScalar(dimless, Zero))
+    nu_(writtenField(name, U), U.mesh(), dimensionedScalar(dimViscosity, Zero)),
+    I_(writtenField("I", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    mu_(writtenField("muI", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    regularised_(writtenField("muIRegularised", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    wellposedness_(writtenField("muIWellposedness", U), U.mesh(), dimensionedScalar(dimless, Zero))
 {
     readCommon(viscosityProperties);
 }

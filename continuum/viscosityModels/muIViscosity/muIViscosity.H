@@ -88,9 +88,9 @@ public:
     static const Enum<pressureType> pressureTypeNames;
     static const Enum<interfaceType> interfaceTypeNames;
 
-private:
+protected:
 
-    // Private data
+    // Protected data
 
         dimensionedScalar d_;
         dimensionedScalar rhoP_;
@@ -113,6 +113,26 @@ private:
         volScalarField regularised_;
         volScalarField wellposedness_;
 
+    // Protected Member Functions
+
+        //- A field the model computes and writes with the solution
+        static IOobject writtenField(const word& name, const volVectorField& U);
+
+        //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
+        tmp<volScalarField> granularPressure() const;
+
+        //- The phase fraction, 1 until it exists
+        tmp<volScalarField> phaseFraction() const;
+
+        //- The mixture's share of a granular viscosity: capped at nuMax (capped set then),
+        //  and for interfaceViscosity granular divided by max(alpha, alphaSmall)
+        scalar phaseViscosity(const scalar nuGranular, const scalar alpha, bool& capped) const;
+
+        //- Evaluate nu and the written fields from the velocity and the pressure
+        virtual void calcNu();
+
+private:
+
     // Private Member Functions
 
         void readCommon(const dictionary& dict);
@@ -129,8 +149,6 @@ private:
             scalarField& regularised,
             scalarField& C
         ) const;
-
-        void calcNu();
 
 protected:
 
