@@ -26,7 +26,7 @@ FIELDS = {  # OpenFOAM name → exported name; alpha.granular and U are required
     "U": "U", "p": "p", "I": "I", "muI": "mu", "muIWellposedness": "C", "muIRegularised": "regularised",
 }
 LAW_KEYS = {"JopMuI": ("mu1", "mu2", "I0"), "daCruzMuI": ("muMin", "b"), "logLinearMuI": ("c", "d", "e"),
-            "BarkerGrayMuI": ("mu1", "mu2", "I0", "muInf", "alpha")}
+            "BarkerGrayMuI": ("mu1", "mu2", "I0", "muInf", "alpha"), "nonlocalFluidity": ("muS", "mu2", "I0", "A")}
 
 
 def fail(msg):
