@@ -29,6 +29,10 @@ struct JopLaw {
   }
   double mu(double I) const { return mu1 + (mu2 - mu1) / (I0 / I + 1.0); }
   double dmu_dI(double I) const { return (mu2 - mu1) * I0 / ((I0 + I) * (I0 + I)); }
+  // The inverse: 0 at μ ≤ μ₁, infinite at μ ≥ μ₂ (no flow rate gives it).
+  double inertial_number(double mu_) const {
+    return mu_ <= mu1 ? 0.0 : mu_ >= mu2 ? HUGE_VAL : I0 * (mu_ - mu1) / (mu2 - mu_);
+  }
   // ∂μ/∂(μ₁, μ₂, I₀), for fitting.
   void gradient(double I, double g[3]) const {
     const double s = I / (I0 + I);
@@ -254,6 +258,12 @@ struct NonlocalFluidityLaw {
     return l;
   }
   double b() const { return (mu2 - mu_s) / I0; }
+  // The Jop law on the same coefficients (μ₁ = μs): the local law the OpenFOAM model's dynamic
+  // form may use instead of the linearisation (localLaw Jop), as SPEC §5b allows.
+  JopLaw jop() const {
+    JopLaw j = {mu_s, mu2, I0};
+    return j;
+  }
   // The local law it reduces to where ξ is small against the flow's scale, and its inverse.
   double mu(double I) const { return mu_s + b() * I; }
   double dmu_dI(double) const { return b(); }

@@ -54,6 +54,20 @@ TEST(NonlocalFluidity, LocalFluidityInvertsTheLocalLaw) {
   EXPECT_EQ(law.local_fluidity(law.mu_s, p, rho_s, d), 0.0);
 }
 
+// The Jop law on the fluidity's coefficients (localLaw Jop of the OpenFOAM model): μ₁ = μs, and
+// its inverse gives back I; it agrees with the linearisation to first order at μs.
+TEST(NonlocalFluidity, TheJopLocalLawHasTheSameCoefficientsAndInverts) {
+  const NonlocalFluidityLaw law = NonlocalFluidityLaw::literature();
+  const JopLaw jop = law.jop();
+  EXPECT_EQ(jop.mu1, law.mu_s);
+  EXPECT_EQ(jop.mu2, law.mu2);
+  EXPECT_EQ(jop.I0, law.I0);
+  for (double I : {1e-4, 1e-3, 1e-2, 0.1, 0.3, 3.0}) EXPECT_NEAR(jop.inertial_number(jop.mu(I)), I, 1e-9 * I) << I;
+  EXPECT_NEAR(jop.dmu_dI(0.0), law.b(), 1e-12);
+  EXPECT_EQ(jop.inertial_number(law.mu_s), 0.0);
+  EXPECT_TRUE(std::isinf(jop.inertial_number(law.mu2)));
+}
+
 TEST(NonlocalFluidity, CooperativityLengthAndStoppingHeight) {
   const NonlocalFluidityLaw law = NonlocalFluidityLaw::literature();
   EXPECT_NEAR(law.cooperativity_length(law.mu_s + 0.04, d), 0.48 * d / 0.2, 1e-15);

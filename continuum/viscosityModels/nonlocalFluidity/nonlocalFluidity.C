@@ -19,6 +19,13 @@ namespace viscosityModels
 }
 }
 
+const Foam::Enum<Foam::viscosityModels::nonlocalFluidity::localLawType>
+Foam::viscosityModels::nonlocalFluidity::localLawTypeNames
+({
+    { localLawType::linear, "linear" },
+    { localLawType::Jop, "Jop" },
+});
+
 const Foam::Enum<Foam::viscosityModels::nonlocalFluidity::formType>
 Foam::viscosityModels::nonlocalFluidity::formTypeNames
 ({
@@ -40,6 +47,14 @@ void Foam::viscosityModels::nonlocalFluidity::readCoeffs()
             << ", I0 " << law_.I0 << ", A " << law_.A << exit(FatalIOError);
     }
     form_ = formTypeNames.getOrDefault("fluidityForm", viscosityProperties_, formType::dynamic);
+    localLaw_ = localLawTypeNames.getOrDefault("localLaw", viscosityProperties_, localLawType::linear);
+    if (localLaw_ == localLawType::Jop && form_ == formType::steady)
+    {
+        FatalIOErrorInFunction(viscosityProperties_)
+            << "localLaw Jop needs fluidityForm dynamic: the steady form in the velocity is written for "
+            << "the linear local law (with Jop it would iterate g <- g_loc(gammaDot/g), unstable at low I)"
+            << exit(FatalIOError);
+    }
     if (regularisation_ == regularisationType::minStrainRate)
     {
         FatalIOErrorInFunction(viscosityProperties_)
@@ -133,6 +148,23 @@ void Foam::viscosityModels::nonlocalFluidity::fluidityFromTheBed
 }
 
 
+Foam::tmp<Foam::volScalarField::Internal> Foam::viscosityModels::nonlocalFluidity::localFriction
+(
+    const volScalarField& I
+) const
+{
+    tmp<volScalarField::Internal> tmu
+    (
+        new volScalarField::Internal(IOobject("localFriction", I.time().timeName(), I.db()), I.mesh(), dimless)
+    );
+    forAll(I, i)
+    {
+        tmu.ref()[i] = muOf(max(I[i], IMin_));
+    }
+    return tmu;
+}
+
+
 Foam::tmp<Foam::fvScalarMatrix> Foam::viscosityModels::nonlocalFluidity::fluidityEquation
 (
     const volScalarField& gammaDot,
@@ -146,7 +178,7 @@ Foam::tmp<Foam::fvScalarMatrix> Foam::viscosityModels::nonlocalFluidity::fluidit
     {
         return
         (
-            t0()*fvm::ddt(g_) - fvm::laplacian(diffusivity, g_) + fvm::Sp(muS + b*I, g_)
+            t0()*fvm::ddt(g_) - fvm::laplacian(diffusivity, g_) + fvm::Sp(localFriction(I), g_)
          ==
             gammaDot
         );
@@ -196,9 +228,13 @@ void Foam::viscosityModels::nonlocalFluidity::evaluate
         nu[i] = phaseViscosity(nuGranular, alpha[i], capped);
         I[i] = gammaDot[i]*d*sqrt(rhoP/p[i]);
         mu[i] = rho*min(nuGranular, nuMax)*gammaDot[i]/p[i];
-        gLoc[i] = law_.local_fluidity(mu[i], p[i], rhoP, d);
+        const scalar Iloc =
+            localLaw_ == localLawType::Jop ? law_.jop().inertial_number(mu[i]) : law_.local_inertial_number(mu[i]);
+        gLoc[i] = mu[i] > 0 ? min(Iloc*sqrt(p[i]/rhoP)/(d*mu[i]), GREAT) : 0;
         regularised[i] = capped ? 1 : 0;
-        C[i] = rheodrum::muI::wellposedness(law_, max(I[i], IMin_));
+        C[i] = localLaw_ == localLawType::Jop
+            ? rheodrum::muI::wellposedness(law_.jop(), max(I[i], IMin_))
+            : rheodrum::muI::wellposedness(law_, max(I[i], IMin_));
     }
 }
 
@@ -275,6 +311,7 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
     muIViscosity(name, viscosityProperties, U, phi),
     law_(rheodrum::muI::NonlocalFluidityLaw::literature()),
     form_(formType::dynamic),
+    localLaw_(localLawType::linear),
     g_
     (
         IOobject

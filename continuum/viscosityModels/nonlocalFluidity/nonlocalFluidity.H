@@ -17,7 +17,9 @@ Description
       dynamic (2014), t0 dg/dt = A^2 d^2 lap(g) - (muS - mu) g - b mu t0 g^2, becomes
           t0 dg/dt = A^2 d^2 lap(g) - (muS + b I) g + |gammaDot|,
       linear in g for the given velocity: the local limit g = |gammaDot|/(muS + b I) is the
-      local law, and no fixed point mu = |gammaDot|/g_old is iterated;
+      local law, and no fixed point mu = |gammaDot|/g_old is iterated. With localLaw Jop the
+      sink is mu_Jop(I) g (mu1 = muS): the local limit is the Jop law, the linearisation about
+      g = 0 (h_stop) is unchanged;
 
       steady (2013), A^2 d^2 lap(g) = |mu - muS| (g - g_loc):
           A^2 d^2 lap(g) = muS g - |gammaDot|                        where mu <= muS,
@@ -41,6 +43,7 @@ Usage
         Property               | Description                                  | Required | Default
         transportModel         | nonlocalFluidity                             | yes      |
         fluidityForm           | dynamic or steady                            | no       | dynamic
+        localLaw               | linear (mu = muS + b I) or Jop (dynamic form only) | no | linear
         fluidity               | name of the fluidity field                   | no       | fluidity
         nonlocalFluidityCoeffs | muS, mu2, I0 (the local Jop law's) and A     | yes      |
     \endtable
@@ -93,8 +96,10 @@ class nonlocalFluidity
 public:
 
     enum class formType { steady, dynamic };
+    enum class localLawType { linear, Jop };
 
     static const Enum<formType> formTypeNames;
+    static const Enum<localLawType> localLawTypeNames;
 
 private:
 
@@ -102,6 +107,7 @@ private:
 
         rheodrum::muI::NonlocalFluidityLaw law_;
         formType form_;
+        localLawType localLaw_;
         volScalarField g_;
         volScalarField gLoc_;
 
@@ -116,6 +122,9 @@ private:
         //- The cells next to the interior, outside it, and the largest fluidity of their
         //  interior neighbours
         void fluidityFromTheBed(const volScalarField& interior, labelList& cells, scalarList& values) const;
+
+        //- The local law's friction at each cell's I (the dynamic form's sink)
+        tmp<volScalarField::Internal> localFriction(const volScalarField& I) const;
 
         //- The fluidity equation of the form, for the velocity's strain rate
         tmp<fvScalarMatrix> fluidityEquation
@@ -146,8 +155,15 @@ private:
 
 protected:
 
-    virtual scalar muOf(const scalar I) const { return law_.mu(I); }
-    virtual scalar dmuDIOf(const scalar I) const { return law_.dmu_dI(I); }
+    //- The local law: linear (Henann & Kamrin) or the Jop law on the same coefficients
+    virtual scalar muOf(const scalar I) const
+    {
+        return localLaw_ == localLawType::Jop ? law_.jop().mu(I) : law_.mu(I);
+    }
+    virtual scalar dmuDIOf(const scalar I) const
+    {
+        return localLaw_ == localLawType::Jop ? law_.jop().dmu_dI(I) : law_.dmu_dI(I);
+    }
 
     virtual void calcNu();
 
