@@ -7,7 +7,6 @@
 #include "addToRunTimeSelectionTable.H"
 #include "zeroGradientFvPatchFields.H"
 #include "fvm.H"
-#include "fvc.H"
 #include "localMin.H"
 
 namespace Foam
