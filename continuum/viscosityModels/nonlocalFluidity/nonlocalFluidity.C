@@ -238,10 +238,12 @@ void Foam::viscosityModels::nonlocalFluidity::evaluate
 }
 
 
-void Foam::viscosityModels::nonlocalFluidity::updateViscosity()
+void Foam::viscosityModels::nonlocalFluidity::updateViscosity
+(
+    const volScalarField& gammaDot,
+    const volScalarField& p
+)
 {
-    const volScalarField gammaDot(strainRate());
-    const volScalarField p(max(granularPressure(), pMin_));
     const tmp<volScalarField> talpha(phaseFraction());
     const volScalarField& alpha = talpha();
     evaluate
@@ -272,9 +274,9 @@ void Foam::viscosityModels::nonlocalFluidity::updateViscosity()
 
 void Foam::viscosityModels::nonlocalFluidity::calcNu()
 {
+    const volScalarField gammaDot(strainRate());
+    const volScalarField p(max(granularPressure(), pMin_));
     {
-        const volScalarField gammaDot(strainRate());
-        const volScalarField p(max(granularPressure(), pMin_));
         const volScalarField t0(d_*sqrt(rhoP_/p));
         const volScalarField I(gammaDot*t0);
         // The fluidity diffuses within the bed's interior (cells whose face neighbours are all at
@@ -293,7 +295,7 @@ void Foam::viscosityModels::nonlocalFluidity::calcNu()
         tgEqn.ref().solve();
         g_.max(dimensionedScalar(g_.dimensions(), Zero));
     }
-    updateViscosity();
+    updateViscosity(gammaDot, p);
 }
 
 
@@ -329,7 +331,7 @@ Foam::viscosityModels::nonlocalFluidity::nonlocalFluidity
 {
     readCoeffs();
     // The viscosity of the fluidity read (or zero); the first correct() solves for it.
-    updateViscosity();
+    updateViscosity(strainRate(), max(granularPressure(), pMin_));
 }
 
 

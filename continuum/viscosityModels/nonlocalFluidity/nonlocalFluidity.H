@@ -135,8 +135,9 @@ private:
             const surfaceScalarField& diffusivity
         );
 
-        //- nu and the written fields from the fluidity as it is
-        void updateViscosity();
+        //- nu and the written fields from the fluidity as it is, at the strain rate and the
+        //  (floored) pressure of I
+        void updateViscosity(const volScalarField& gammaDot, const volScalarField& p);
 
         //- nu and the written fields from the fluidity on a set of values
         void evaluate
