@@ -26,14 +26,7 @@ muI::NonlocalFluidityLaw read_law(const std::string& file, double A) {
   const std::string name = muI::NonlocalFluidityLaw::name();
   const auto it = laws.find(name);
   if (it == laws.end()) throw std::runtime_error(file + ": no " + name + "Coeffs");
-  double c[muI::NonlocalFluidityLaw::coefficients];
-  for (std::size_t k = 0; k < muI::NonlocalFluidityLaw::coefficients; ++k) {
-    const auto v = it->second.find(muI::NonlocalFluidityLaw::coefficient(k));
-    if (v == it->second.end())
-      throw std::runtime_error(file + ": " + name + "Coeffs has no " + muI::NonlocalFluidityLaw::coefficient(k));
-    c[k] = v->second;
-  }
-  muI::NonlocalFluidityLaw law = muI::NonlocalFluidityLaw::from(c);
+  muI::NonlocalFluidityLaw law = muI::NonlocalFluidityLaw::from(coefficient_values(name, it->second).data());
   if (A >= 0) law.A = A;
   return law;
 }

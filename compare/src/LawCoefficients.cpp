@@ -47,7 +47,7 @@ const std::vector<std::string>& coefficient_names(const std::string& law) {
   return it == known_laws().end() ? none : it->second.coefficients;
 }
 
-RuntimeLaw make_law(const std::string& law, const Coefficients& c) {
+std::vector<double> coefficient_values(const std::string& law, const Coefficients& c) {
   const auto it = known_laws().find(law);
   if (it == known_laws().end()) throw std::runtime_error("unknown friction law '" + law + "'");
   std::vector<double> values;
@@ -56,7 +56,11 @@ RuntimeLaw make_law(const std::string& law, const Coefficients& c) {
     if (v == c.end()) throw std::runtime_error(law + "Coeffs: no entry '" + k + "'");
     values.push_back(v->second);
   }
-  return it->second.make(values.data());
+  return values;
+}
+
+RuntimeLaw make_law(const std::string& law, const Coefficients& c) {
+  return known_laws().at(law).make(coefficient_values(law, c).data());
 }
 
 std::map<std::string, Coefficients> read_coefficient_file(const std::string& path) {

@@ -21,6 +21,9 @@ struct RuntimeLaw {
   bool bounded_short_waves = false;
 };
 
+// The law's coefficient values in its order; throws naming the law and the missing entry.
+std::vector<double> coefficient_values(const std::string& law, const Coefficients& c);
+
 // Throws naming the law and the missing entry.
 RuntimeLaw make_law(const std::string& law, const Coefficients& c);
 

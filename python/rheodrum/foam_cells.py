@@ -22,11 +22,13 @@ import sys
 import h5py
 import numpy as np
 
+# Run as a script (compare runs it): the package is the directory above this file's.
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from rheodrum.coefficients import coefficient_blocks  # noqa: E402
+
 FIELDS = {  # OpenFOAM name → exported name; alpha.granular and U are required
     "U": "U", "p": "p", "I": "I", "muI": "mu", "muIWellposedness": "C", "muIRegularised": "regularised",
 }
-LAW_KEYS = {"JopMuI": ("mu1", "mu2", "I0"), "daCruzMuI": ("muMin", "b"), "logLinearMuI": ("c", "d", "e"),
-            "BarkerGrayMuI": ("mu1", "mu2", "I0", "muInf", "alpha"), "nonlocalFluidity": ("muS", "mu2", "I0", "A")}
 
 
 def fail(msg):
@@ -37,18 +39,6 @@ def simple_entries(path):
     """`key value;` entries of one of our generated dictionaries (drumDerived, drumProperties)."""
     text = re.sub(r"//[^\n]*", "", open(path, encoding="utf-8").read())
     return {k: v.strip().strip('"') for k, v in re.findall(r"^\s*(\w+)\s+([^;{}]+);", text, flags=re.M)}
-
-
-def coefficients(path):
-    """The <Law>Coeffs blocks of the case's constant/muICoefficients (literature or fitted)."""
-    text = re.sub(r"//[^\n]*", "", open(path, encoding="utf-8").read())
-    laws = {}
-    for law, body in re.findall(r"(\w+)Coeffs\s*\{([^}]*)\}", text):
-        if law in LAW_KEYS:
-            values = dict(re.findall(r"(\w+)\s+([-+0-9.eE]+)\s*;", body))
-            if all(k in values for k in LAW_KEYS[law]):
-                laws[law] = {k: float(values[k]) for k in LAW_KEYS[law]}
-    return laws
 
 
 def cell_geometry(mesh):
@@ -187,7 +177,7 @@ def main():
         f.attrs["law"] = props.get("law", "")
         f.attrs["regularisation"] = props.get("regularisation", "")
         f.create_group("coefficients")
-        for law, values in coefficients(os.path.join(case, "constant/muICoefficients")).items():
+        for law, values in coefficient_blocks(os.path.join(case, "constant/muICoefficients")).items():
             g = f.create_group(f"coefficients/{law}")
             for k, v in values.items():
                 g.attrs[k] = v

@@ -9,6 +9,7 @@
 #include "BinSampling.hpp"
 #include "ChangePoint.hpp"
 #include "Comparison.hpp"
+#include "MuILaws.hpp"
 
 using namespace rheodrum;
 
@@ -216,14 +217,15 @@ TEST(Compare, PosednessHasThreeClasses) {
 // The non-local fluidity's C(I) is its local limit's (ill-posed at low I), but its short waves are
 // bounded for A > 0: well-posed unless regularised; at A = 0 it is the local linear law.
 TEST(Compare, NonlocalFluidityIsWellposedWhereItsLocalLimitIsNot) {
-  Coefficients c = {{"muS", 0.3819}, {"mu2", 0.6435}, {"I0", 0.278}, {"A", 0.48}};
-  const RuntimeLaw ngf = make_law("nonlocalFluidity", c);
+  const muI::NonlocalFluidityLaw lit = muI::NonlocalFluidityLaw::literature();
+  Coefficients c = {{"muS", lit.mu_s}, {"mu2", lit.mu2}, {"I0", lit.I0}, {"A", lit.A}};
+  const RuntimeLaw ngf = make_law(muI::NonlocalFluidityLaw::name(), c);
   const double C = ngf.wellposedness(1e-3);
   ASSERT_GT(C, 0.0);
   EXPECT_EQ(posedness(ngf, C, 0.0), kWellposed);
   EXPECT_EQ(posedness(ngf, C, 0.2), kRegularised);
   c["A"] = 0.0;
-  const RuntimeLaw local = make_law("nonlocalFluidity", c);
+  const RuntimeLaw local = make_law(muI::NonlocalFluidityLaw::name(), c);
   EXPECT_EQ(posedness(local, C, 0.0), kIllposedUnregularised);
   EXPECT_EQ(posedness(local, -0.1, 0.0), kWellposed);
 }

@@ -5,7 +5,6 @@
 #include "muIViscosity.H"
 #include "MuILaws.hpp"
 
-#include <functional>
 
 namespace Foam
 {
@@ -36,15 +35,6 @@ Foam::viscosityModels::muIViscosity::interfaceTypeNames
     { interfaceType::mixture, "mixture" },
     { interfaceType::granular, "granular" },
 });
-
-namespace
-{
-// The derived class's law, seen by the OpenFOAM-free well-posedness formula.
-struct VirtualLaw
-{
-    const std::function<double(double)> mu, dmu_dI;
-};
-}
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -104,11 +94,6 @@ void Foam::viscosityModels::muIViscosity::evaluate
 {
     const scalar d = d_.value(), rhoP = rhoP_.value(), rho = rho_.value();
     const scalar pMin = pMin_.value(), gMin = gammaDotMin_.value();
-    const VirtualLaw law
-    {
-        [this](double x) { return muOf(x); },
-        [this](double x) { return dmuDIOf(x); }
-    };
     forAll(gammaDot, i)
     {
         const scalar pi = max(p[i], pMin);
@@ -134,8 +119,22 @@ void Foam::viscosityModels::muIViscosity::evaluate
         I[i] = Ii;
         mu[i] = mui;
         regularised[i] = active ? 1 : 0;
-        C[i] = rheodrum::muI::wellposedness(law, Ii);
+        C[i] = wellposednessOf(Ii);
     }
+}
+
+
+Foam::scalar Foam::viscosityModels::muIViscosity::wellposednessOf(const scalar I) const
+{
+    // The derived class's law, seen by the OpenFOAM-free formula.
+    struct Law
+    {
+        const muIViscosity& model;
+        double mu(double x) const { return model.muOf(x); }
+        double dmu_dI(double x) const { return model.dmuDIOf(x); }
+    };
+    const Law law = {*this};
+    return rheodrum::muI::wellposedness(law, I);
 }
 
 

@@ -156,6 +156,9 @@ protected:
     virtual scalar muOf(const scalar I) const = 0;
     virtual scalar dmuDIOf(const scalar I) const = 0;
 
+    //- C(I) of Barker et al. (2015) for the law of muOf and dmuDIOf
+    scalar wellposednessOf(const scalar I) const;
+
     //- Call from the derived constructor, once the law's coefficients are read
     void initialise();
 

@@ -231,9 +231,7 @@ void Foam::viscosityModels::nonlocalFluidity::evaluate
             localLaw_ == localLawType::Jop ? law_.jop().inertial_number(mu[i]) : law_.local_inertial_number(mu[i]);
         gLoc[i] = mu[i] > 0 ? min(Iloc*sqrt(p[i]/rhoP)/(d*mu[i]), GREAT) : 0;
         regularised[i] = capped ? 1 : 0;
-        C[i] = localLaw_ == localLawType::Jop
-            ? rheodrum::muI::wellposedness(law_.jop(), max(I[i], IMin_))
-            : rheodrum::muI::wellposedness(law_, max(I[i], IMin_));
+        C[i] = wellposednessOf(max(I[i], IMin_));
     }
 }
 
