@@ -7,6 +7,8 @@
 #                    step, checkpoints) and parallel/ (barrier, round flags, thread ranges, team size, SIMD)
 #   rheodrum_dem     app/ (case file, run, steadiness, progress, contact experiment): the `dem`
 #                    command's library, for it and the tests
+#   rheodrum_lammps  lammps/ (the same case run by LAMMPS: its input scripts, its files as ours,
+#                    the run in segments, a collision): `dem run --engine lammps`
 add_library(rheodrum_data STATIC
   io/FieldsWriter.cpp
   io/FileCommit.cpp
@@ -37,6 +39,7 @@ add_library(rheodrum_dem STATIC
   app/ContactExperiment.cpp
   app/Progress.cpp
   app/Run.cpp
+  app/RunDirectory.cpp
   app/SnapshotCapture.cpp
   app/Steadiness.cpp
 )
@@ -45,8 +48,17 @@ target_link_libraries(rheodrum_dem PUBLIC rheodrum_engine rheodrum_data PRIVATE 
 target_compile_definitions(rheodrum_dem PUBLIC
   RHEODRUM_DEFAULT_CASE="${PROJECT_SOURCE_DIR}/cases/drum14rpm/dem.toml")
 
+add_library(rheodrum_lammps STATIC
+  lammps/LammpsCollision.cpp
+  lammps/LammpsEngine.cpp
+  lammps/LammpsFiles.cpp
+  lammps/LammpsRun.cpp
+)
+target_include_directories(rheodrum_lammps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps)
+target_link_libraries(rheodrum_lammps PUBLIC rheodrum_dem)
+
 add_executable(dem app/main.cpp)
-target_link_libraries(dem PRIVATE rheodrum_dem CLI11::CLI11)
+target_link_libraries(dem PRIVATE rheodrum_dem rheodrum_lammps CLI11::CLI11)
 install(TARGETS dem RUNTIME DESTINATION bin)
 # The pair loop vectorises only if a square root need not set errno and a select need not keep
 # a floating-point trap of the branch it replaces (neither is ever looked at here).

@@ -15,8 +15,9 @@ add_executable(dem_tests
   dem/test_pair_loops.cpp
   dem/test_spatial_order.cpp
   dem/test_neighbour_list.cpp
+  dem/test_lammps.cpp
 )
-target_link_libraries(dem_tests PRIVATE rheodrum_dem GTest::gtest_main)
+target_link_libraries(dem_tests PRIVATE rheodrum_dem rheodrum_lammps GTest::gtest_main)
 # The pair loops are instantiated here too: with System.cpp's flags, so that the test runs the
 # vectorised code the engine runs (dem/CMakeLists.txt says why they are needed).
 set_source_files_properties(dem/test_pair_loops.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
@@ -34,6 +35,11 @@ gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIR
 add_executable(dem_team_tests dem/test_team_policy.cpp)
 target_link_libraries(dem_team_tests PRIVATE rheodrum_engine GTest::gtest_main)
 gtest_discover_tests(dem_team_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
+# Same drum, two engines: ours and LAMMPS from one settled state agree on the drum-scale measures,
+# the fields bin by bin and the fits (a 30 d drum, a revolution each: minutes).
+add_test(NAME dem.two-engines COMMAND ${PROJECT_SOURCE_DIR}/tests/dem/two-engines/run $<TARGET_FILE:dem> $<TARGET_FILE:compare>)
+set_tests_properties(dem.two-engines PROPERTIES TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=1)
 
 add_executable(compare_tests compare/test_fits.cpp compare/test_figures.cpp compare/test_compare.cpp)
 target_link_libraries(compare_tests PRIVATE rheodrum_compare GTest::gtest_main)

@@ -64,11 +64,6 @@ ErrorStats error_stats(const std::vector<double>& e) {
 }
 
 namespace {
-BinnedFlow dem_flow(const DemRun& d) {
-  BinnedFlow f{&d.grid, {}, d.v, d.omega, d.drum_radius};
-  for (double phi : d.phi) f.occupancy.push_back(phi / d.bed_packing_fraction);
-  return f;
-}
 
 std::vector<int> classify(const DemRun& d, const DrumMetrics& m, double rigid_tol) {
   std::vector<int> r(d.grid.size(), kOutside);

@@ -67,6 +67,12 @@ DemRun read_dem_run(const std::string& path, const std::string& run, double rpm_
   return d;
 }
 
+BinnedFlow dem_flow(const DemRun& d) {
+  BinnedFlow f{&d.grid, {}, d.v, d.omega, d.drum_radius};
+  for (double phi : d.phi) f.occupancy.push_back(phi / d.bed_packing_fraction);
+  return f;
+}
+
 void check_same_drum(const DemRun& dem, const ContinuumCells& c) {
   struct Pair {
     const char* what;

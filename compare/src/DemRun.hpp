@@ -6,6 +6,7 @@
 
 #include "BinSampling.hpp"
 #include "ContinuumCells.hpp"
+#include "DrumMetrics.hpp"
 
 namespace rheodrum {
 
@@ -22,6 +23,9 @@ struct DemRun {
 
 // run empty: the only run, or the one at the continuum's speed (rpm_hint > 0) among several.
 DemRun read_dem_run(const std::string& dem_h5, const std::string& run, double rpm_hint);
+
+// The run as a flow for drum_metrics: occupancy φ/φ_bed.
+BinnedFlow dem_flow(const DemRun& d);
 
 // Throws naming the quantity and both values if the continuum case is not the DEM's drum.
 void check_same_drum(const DemRun& dem, const ContinuumCells& c);

@@ -12,6 +12,7 @@
 
 #include "Bins.hpp"
 #include "CompareOutput.hpp"
+#include "JsonText.hpp"
 #include "FrictionFits.hpp"
 #include "Hdf5File.hpp"
 #include "FileCommit.hpp"
@@ -93,6 +94,23 @@ int continuum_drum(const std::string& dir, int times, double bin_d, const std::s
   return 0;
 }
 
+// `compare drum dem.h5`: the same measures of a DEM run (one group of dem.h5), as a line and,
+// with --json, a file.
+int dem_drum(const std::string& dem_h5, const std::string& run, const CompareOptions& o, const std::string& json) {
+  const DemRun d = read_dem_run(dem_h5, run, 0);
+  const DrumMetrics m = drum_metrics(dem_flow(d), o.span, o.rigid_tol);
+  const double vw = d.wall_speed();
+  std::printf("%s %s: angle of repose %.2f deg, surface velocity %.4f m/s down-slope (%.3f x the wall speed), "
+              "flowing layer %.2f mm\n", dem_h5.c_str(), d.name.c_str(), m.angle_deg, m.surface_velocity,
+              m.surface_velocity / vw, 1e3 * m.layer_thickness);
+  if (!json.empty())
+    write_text(json, "{\"run\": " + json_string(d.name) + ", \"wall_speed_m_s\": " + json_number(vw) +
+                         ", \"angle_of_repose_deg\": " + json_number(m.angle_deg) + ", \"surface_velocity_m_s\": " +
+                         json_number(m.surface_velocity) + ", \"flowing_layer_thickness_m\": " +
+                         json_number(m.layer_thickness) + "}\n");
+  return 0;
+}
+
 int compare_dem_continuum(const CompareArgs& a) {
   const std::string dem_h5 = a.inputs.at(0);
   if (!std::filesystem::is_regular_file(dem_h5)) throw std::runtime_error(dem_h5 + ": no such file (the DEM fields, dem.h5)");
@@ -151,8 +169,13 @@ int main(int argc, char** argv) {
   int drum_times = 1;
   double drum_bin = 2.5;
   std::string drum_fields;
-  CLI::App* drumc = app.add_subcommand("drum", "Drum-scale measures of one continuum case (angle, surface velocity, layer)");
-  drumc->add_option("case", drum_case, "OpenFOAM drum case directory")->required();
+  std::string drum_run, drum_json;
+  CLI::App* drumc = app.add_subcommand("drum", "Drum-scale measures of one continuum case or DEM run (angle, surface velocity, layer)");
+  drumc->add_option("case", drum_case, "OpenFOAM drum case directory, or dem.h5")->required();
+  drumc->add_option("--run", drum_run, "dem.h5: the run (group, e.g. rpm22); default: the only one");
+  drumc->add_option("--json", drum_json, "dem.h5: also write the measures to this file");
+  drumc->add_option("--span", ca.options.span, "Fit the free surface over |x| < span R")
+      ->check(CLI::Range(0.1, 0.95))->capture_default_str();
   drumc->add_option("--times", drum_times, "Average over the last N write times")->check(CLI::PositiveNumber)->capture_default_str();
   drumc->add_option("--bin", drum_bin, "Bin size in bead diameters")->check(CLI::Range(0.5, 20.0))->capture_default_str();
   drumc->add_option("--fields", drum_fields, "Also write the fields on the bins (alpha, U, p, I, regularised, C, posedness) to this HDF5 file");
@@ -166,6 +189,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (drumc && drumc->parsed()) {
     try {
+      if (std::filesystem::is_regular_file(drum_case)) return dem_drum(drum_case, drum_run, ca.options, drum_json);
       return continuum_drum(drum_case, drum_times, drum_bin, drum_fields);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "compare: error: %s\n", e.what());

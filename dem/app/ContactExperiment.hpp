@@ -2,6 +2,11 @@
 // One isolated collision (bead–bead, or bead against the drum wall at rest), run through the
 // same System, contact evaluators and integrator as a drum run, and measured: normal
 // restitution, contact duration, tangential restitution. Used by `dem contact` and the tests.
+// The start and the measurement are apart from the stepping, so that another engine's
+// trajectory of the same start is measured the same way (dem/lammps/LammpsCollision.hpp).
+#include <cstdint>
+#include <vector>
+
 #include "System.hpp"
 
 namespace rheodrum {
@@ -38,7 +43,25 @@ struct CollisionMeasurement {
   double dt = 0;
 };
 
+// The bodies' state: bead 0, and bead 1 of a bead–bead collision.
+struct CollisionBodies {
+  Vec3 position[2], velocity[2], angular_velocity[2];
+};
+
+struct CollisionStart {
+  SystemParameters parameters;  // no gravity, a periodic length of 20 d; wall on for bead–wall
+  bool wall = false;
+  std::size_t beads = 0;        // 1 or 2
+  CollisionBodies bodies;
+  std::int64_t max_steps = 0;   // 20 contact durations and the gap's closing
+};
+
 // `base` gives the materials, bead, drum radius, time step and contact options.
+CollisionStart collision_start(const SystemParameters& base, const CollisionSetup& setup);
+// trajectory[k]: the bodies after k steps (trajectory[0] the start); it must reach the end of
+// the contact.
+CollisionMeasurement measure_collision(const CollisionStart& start, const CollisionSetup& setup,
+                                       const std::vector<CollisionBodies>& trajectory);
 CollisionMeasurement run_collision(const SystemParameters& base, const CollisionSetup& setup);
 
 }  // namespace rheodrum

@@ -5,19 +5,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <cstring>
 #include <memory>
 
 #include "Checkpoint.hpp"
-#include "FileCommit.hpp"
 #include "FieldsWriter.hpp"
 #include "Homogeniser.hpp"
 #include "SnapshotCapture.hpp"
 #include "LatticeFill.hpp"
 #include "Progress.hpp"
+#include "RunDirectory.hpp"
 #include "Steadiness.hpp"
 #include "SnapshotWriter.hpp"
 #include "TeamGovernor.hpp"
@@ -27,42 +25,6 @@ namespace rheodrum {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Phases {
-  std::int64_t settle = 0, spinup = 0, sampling = 0;
-  std::int64_t sampling_start() const { return settle + spinup; }
-  std::int64_t total() const { return settle + spinup + sampling; }
-  const char* name(std::int64_t step) const {
-    return step < settle ? "settle" : step < sampling_start() ? "spin-up" : "sampling";
-  }
-};
-
-std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
-
-std::string now_text() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
-  return buf;
-}
-
-void prepare_directory(const RunOptions& o) {
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec || !fs::is_directory(o.out_dir))
-    throw RunError(o.out_dir + ": cannot create output directory" + (ec ? ": " + ec.message() : std::string()));
-  const std::string probe = o.out_dir + "/.write-test";
-  {
-    std::ofstream f(probe);
-    if (!f || !(f << "x") || !f.flush()) throw RunError(o.out_dir + ": output directory is not writable");
-  }
-  fs::remove(probe, ec);
-  const bool has_run = fs::exists(o.out_dir + "/" + checkpoint_file) || fs::exists(o.out_dir + "/" + final_file);
-  if (has_run && !o.resume)
-    throw RunError(o.out_dir + ": already holds a run; pass --resume to continue it, or choose another --out");
-  if (o.resume && !fs::exists(o.out_dir + "/" + checkpoint_file))
-    throw RunError(o.out_dir + ": nothing to resume (no " + std::string(checkpoint_file) + ")");
-}
 
 // The checkpoint's extra state: the in-situ homogeniser's sums, the steadiness judge's window and
 // where sampling starts (decided during the run when the spin-up lasts until steady). A blob
@@ -96,19 +58,11 @@ std::vector<std::vector<char>> unpack_run_state(const std::vector<char>& in, std
   return out;
 }
 
-struct LogFile {
-  explicit LogFile(const std::string& path) : f(std::fopen(path.c_str(), "a")) {
-    if (!f) throw RunError(path + ": cannot open log");
-  }
-  ~LogFile() { std::fclose(f); }
-  std::FILE* f;
-};
-
 }  // namespace
 
 RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  prepare_directory(o);
+  prepare_run_directory(o, checkpoint_file);
   if (o.resume && fs::exists(o.out_dir + "/" + final_file)) {
     if (!o.quiet) std::fprintf(stderr, "%s: run already complete\n", o.out_dir.c_str());
     return {true, 0, 0};
@@ -132,14 +86,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
       fnv1a(o.init_from.data(), o.init_from.size(), fnv1a(c.source.data(), c.source.size()));
 
   LogFile log(o.out_dir + "/log.txt");
-  {
-    const std::string case_path = o.out_dir + "/case.toml";
-    std::ofstream f(case_path + ".tmp");
-    f << c.source;
-    if (!f.flush()) throw RunError(case_path + ": cannot write");
-    f.close();
-    commit_file(case_path + ".tmp", case_path);
-  }
+  write_case_file(o.out_dir, c.source);
 
   System s(sp);
   const std::int64_t n_beads = c.resolved_bead_count();

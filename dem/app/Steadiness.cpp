@@ -11,17 +11,20 @@ BedMeasures measure_bed(const System& s) {
   const ParticleData& pd = s.particles();
   const SystemParameters& p = s.parameters();
   const double m = p.bead_mass(), I = p.bead_inertia();
-  BedMeasures b;
-  b.time = s.time();
-  double sx = 0, sy = 0;
+  double kinetic = 0, sx = 0, sy = 0;
   for (std::size_t i = 0; i < pd.size(); ++i) {
     const Vec3 v = pd.velocity.get(i), w = pd.angular_velocity.get(i);
-    b.kinetic += 0.5 * m * dot(v, v) + 0.5 * I * dot(w, w);
+    kinetic += 0.5 * m * dot(v, v) + 0.5 * I * dot(w, w);
     sx += pd.position.x[i], sy += pd.position.y[i];
   }
   const double n = static_cast<double>(pd.size());
-  b.com_x = sx / n, b.com_y = sy / n;
-  b.angle_deg = std::abs(std::atan2(b.com_x, -b.com_y)) * 180.0 / std::numbers::pi;
+  return bed_measures(s.time(), kinetic, sx / n, sy / n);
+}
+
+BedMeasures bed_measures(double time, double kinetic, double com_x, double com_y) {
+  BedMeasures b;
+  b.time = time, b.kinetic = kinetic, b.com_x = com_x, b.com_y = com_y;
+  b.angle_deg = std::abs(std::atan2(com_x, -com_y)) * 180.0 / std::numbers::pi;
   return b;
 }
 

@@ -18,6 +18,9 @@ struct BedMeasures {
   double time = 0, kinetic = 0, com_x = 0, com_y = 0, angle_deg = 0;
 };
 BedMeasures measure_bed(const System& s);
+// The measures from the bed's kinetic energy (translational and rotational) and centre of mass,
+// however an engine sums them (the LAMMPS engine: dem/lammps).
+BedMeasures bed_measures(double time, double kinetic, double com_x, double com_y);
 
 struct SteadinessTolerances {
   // Above the drifts a steady drum shows by chance, below those of a spin-up's first revolution

@@ -15,6 +15,8 @@
 #include "ContactExperiment.hpp"
 #include "FieldsWriter.hpp"
 #include "Hdf5File.hpp"
+#include "LammpsCollision.hpp"
+#include "LammpsRun.hpp"
 #include "Homogeniser.hpp"
 #include "Progress.hpp"
 #include "Run.hpp"
@@ -28,7 +30,15 @@ struct CommonOptions {
   int threads = 0;
   bool resume = false, quiet = false, fixed_threads = false;
   std::vector<std::string> overrides;
+  std::string engine = "native";
+  LammpsOptions lammps;
 };
+
+void add_engine(CLI::App* app, std::string& engine, LammpsOptions& l) {
+  app->add_option("--engine", engine, "DEM engine: native (ours) or lammps (the same case on LAMMPS, docs/dem-lammps.md)")
+      ->check(CLI::IsMember({"native", "lammps"}))->capture_default_str();
+  app->add_option("--lammps", l.executable, "LAMMPS executable (default: $RHEODRUM_LAMMPS, else lmp on PATH)");
+}
 
 void add_common(CLI::App* app, CommonOptions& o) {
   app->add_option("case", o.case_path, "Case file (TOML), see docs/dem-case-file.md")->required();
@@ -40,6 +50,18 @@ void add_common(CLI::App* app, CommonOptions& o) {
   app->add_flag("--resume", o.resume, "Continue the run in --out from its last checkpoint");
   app->add_option("--set", o.overrides, "Override a case key: section.key=value (TOML value); repeatable");
   app->add_flag("--quiet", o.quiet, "No progress on stderr");
+  add_engine(app, o.engine, o.lammps);
+  app->add_option("--np", o.lammps.np, "--engine lammps: MPI ranks, as mpirun -np N")->check(CLI::Range(1, 1000000));
+  app->add_option("--launcher", o.lammps.launcher,
+                  "--engine lammps: the command that starts LAMMPS's ranks, e.g. \"mpirun -np 64\" or srun (inside a job)");
+}
+
+// One run of either engine.
+RunResult run_with(const CommonOptions& common, const CaseConfig& c, const RunOptions& o) {
+  if (common.engine == "lammps") return run_case_lammps(c, o, common.lammps);
+  if (!common.lammps.launcher.empty() || common.lammps.np > 0)
+    throw ConfigError("--np and --launcher are for --engine lammps (our engine runs on one machine: --threads)");
+  return run_case(c, o);
 }
 
 
@@ -50,7 +72,8 @@ void report(const std::string& dir, const RunResult& r) {
 }
 
 int contact_command(const std::string& case_path, const std::string& pair, const CollisionSetup& setup_in,
-                    double dt, bool no_clip, const std::string& model) {
+                    double dt, bool no_clip, const std::string& model, const std::string& engine,
+                    const LammpsOptions& lammps) {
   std::vector<std::string> overrides;
   if (no_clip) overrides.push_back("contact.clip_normal_force=false");
   if (!model.empty()) overrides.push_back("contact.tangential_model=\"" + model + "\"");
@@ -59,11 +82,15 @@ int contact_command(const std::string& case_path, const std::string& pair, const
   if (dt > 0) p.dt = dt;
   CollisionSetup setup = setup_in;
   setup.pair = pair == "bead-wall" ? CollisionPair::BeadWall : CollisionPair::BeadBead;
-  const CollisionMeasurement m = run_collision(p, setup);
+  const bool on_lammps = engine == "lammps";
+  const CollisionMeasurement m = on_lammps ? run_collision_lammps(p, setup, lammps) : run_collision(p, setup);
   std::printf("%s collision at %g m/s, %g deg from the normal; dt = %g s (t_c/dt = %.1f); normal force %s; "
-              "tangential model %s\n",
+              "tangential model %s; engine %s\n",
               pair.c_str(), setup.speed, setup.angle_deg, m.dt, m.material.contact_duration / m.dt,
-              p.clip_normal ? "clipped at 0" : "not clipped", p.tangential_model == TangentialModel::Paper ? "paper" : "yade");
+              p.clip_normal ? "clipped at 0" : "not clipped", p.tangential_model == TangentialModel::Paper ? "paper" : "yade",
+              on_lammps ? (setup.pair == CollisionPair::BeadWall && p.clip_normal
+                               ? "LAMMPS (its wall force is not clipped)" : "LAMMPS")
+                        : "native");
   std::printf("%-30s %12s %12s %14s\n", "", "measured", "table", "linear law");
   std::printf("%-30s %12.5f %12.5f %14.5f\n", "normal restitution", m.normal_restitution,
               m.material.normal_restitution, m.predicted.restitution);
@@ -194,6 +221,9 @@ int main(int argc, char** argv) {
   contact->add_option("--dt", dt, "Time step [s] (default: the case's integration.dt)")->check(CLI::PositiveNumber);
   contact->add_flag("--no-clip", no_clip, "Let the normal force pull (the pure linear law)");
   contact->add_option("--model", model, "Tangential parameters: paper or yade")->check(CLI::IsMember({"paper", "yade"}));
+  std::string contact_engine = "native";
+  LammpsOptions contact_lammps;
+  add_engine(contact, contact_engine, contact_lammps);
 
   std::string info_case;
   std::vector<std::string> info_overrides;
@@ -227,7 +257,7 @@ int main(int argc, char** argv) {
     if (*run) {
       const CaseConfig c = load_case(run_o.case_path, run_o.overrides);
       RunOptions o{run_o.out_dir, run_o.threads, run_o.resume, init_from, stop_at, run_o.quiet, run_o.fixed_threads};
-      report(run_o.out_dir, run_case(c, o));
+      report(run_o.out_dir, run_with(run_o, c, o));
     } else if (*sweep && dry_run) {
       return sweep_plan(sweep_o.case_path, sweep_o.overrides, sweep_o.out_dir, rate);
     } else if (*sweep) {
@@ -238,10 +268,11 @@ int main(int argc, char** argv) {
         ov.push_back("drum.rpm=" + std::to_string(rpm));
         const CaseConfig c = load_case(sweep_o.case_path, ov);
         const std::string dir = sweep_o.out_dir + "/" + run_group_name(rpm);
-        const bool started = std::filesystem::exists(dir + "/" + checkpoint_file);
+        const bool started =
+            std::filesystem::exists(dir + "/" + (sweep_o.engine == "lammps" ? lammps_state_file : checkpoint_file));
         RunOptions o{dir, sweep_o.threads, sweep_o.resume && started, previous, -1, sweep_o.quiet, sweep_o.fixed_threads};
         if (!sweep_o.quiet) std::fprintf(stderr, "sweep: %g rpm in %s\n", rpm, dir.c_str());
-        report(dir, run_case(c, o));
+        report(dir, run_with(sweep_o, c, o));
         previous = dir;
       }
     } else if (*homog) {
@@ -282,7 +313,7 @@ int main(int argc, char** argv) {
     } else if (*info) {
       return info_command(info_case, info_overrides);
     } else if (*contact) {
-      return contact_command(contact_case, pair, setup, dt, no_clip, model);
+      return contact_command(contact_case, pair, setup, dt, no_clip, model, contact_engine, contact_lammps);
     }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "dem: error: %s\n", e.what());

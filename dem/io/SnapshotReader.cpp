@@ -8,7 +8,7 @@
 
 namespace rheodrum {
 
-SnapshotData read_snapshot(const std::string& path, bool with_contacts) {
+SnapshotData read_snapshot(const std::string& path, bool with_contacts, bool with_angular_velocity) {
   if (!std::filesystem::exists(path)) throw Hdf5Error(path + ": snapshot file is missing");
   Hdf5File f = Hdf5File::open_read(path);  // a truncated file fails here, naming the path
   SnapshotData s;
@@ -31,6 +31,11 @@ SnapshotData read_snapshot(const std::string& path, bool with_contacts) {
   if (rows != n || cols != 3) throw Hdf5Error(path + ": /particles/velocity does not match /particles/position");
   s.id = f.read_int64("/particles/id", rows, cols);
   if (rows != n) throw Hdf5Error(path + ": /particles/id does not match /particles/position");
+  if (with_angular_velocity) {
+    s.angular_velocity = f.read_doubles("/particles/angular_velocity", rows, cols);
+    if (rows != n || cols != 3)
+      throw Hdf5Error(path + ": /particles/angular_velocity does not match /particles/position");
+  }
   if (with_contacts) {
     if (!f.exists("/contacts")) throw Hdf5Error(path + ": has no /contacts (written with output.contacts = false?)");
     s.pair = f.read_int64("/contacts/pair", rows, cols);

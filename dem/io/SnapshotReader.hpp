@@ -14,7 +14,7 @@ struct SnapshotData {
   std::string case_text;
   int steady = -1;  // the run's steadiness verdict when it was written: 1, 0, or -1 not judged
   std::vector<double> position, velocity;  // N × 3, row-major
-  std::vector<double> angular_velocity;    // N × 3 (what the writer writes; the reader leaves it empty)
+  std::vector<double> angular_velocity;    // N × 3 (the reader reads it only when asked)
   std::vector<std::int64_t> id;            // N: bead id of each row
   std::vector<std::int64_t> pair;          // M × 2 (j = -1: wall)
   std::vector<double> force, branch;       // M × 3
@@ -22,8 +22,9 @@ struct SnapshotData {
   std::size_t contacts() const { return pair.size() / 2; }
 };
 
-// `with_contacts`: also read the contact network (an error if the snapshot has none).
-SnapshotData read_snapshot(const std::string& path, bool with_contacts = true);
+// `with_contacts`: also read the contact network (an error if the snapshot has none);
+// `with_angular_velocity`: also the beads' spins (to start a run from the state).
+SnapshotData read_snapshot(const std::string& path, bool with_contacts = true, bool with_angular_velocity = false);
 
 // The snapshots of a run directory, in order (snapshots/snapshot_*.h5); an error if none.
 std::vector<std::string> run_snapshots(const std::string& run_dir);
