@@ -148,16 +148,8 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
                : team.adapting()     ? " (fewer while they would wait for cores other processes hold)"
                : o.fixed_threads     ? " (fixed)"
                                      : " (fixed: the kernel does not report the threads' waits, no /proc/thread-self/schedstat)");
-  std::fprintf(log.f, "  phases [steps]: settle %lld, spin-up %lld%s, sampling %lld (%lld snapshots every %lld)%s%s\n",
-               static_cast<long long>(ph.settle), static_cast<long long>(spinup_min),
-               c.spinup_until_steady ? (" or more, until steady (at most " + std::to_string(spinup_max) + ")").c_str() : "",
-               static_cast<long long>(ph.sampling), static_cast<long long>(c.snapshots),
-               static_cast<long long>(c.sample_interval), o.init_from.empty() ? "" : ", from ",
-               o.init_from.c_str());
-  if (judge)
-    std::fprintf(log.f, "  steadiness: judged every %lld steps on the drift over half a revolution; tolerances: kinetic "
-                 "energy %.3g %%, centre of mass %.3g %% R, angle of repose %.3g deg\n", static_cast<long long>(judge_every),
-                 100 * c.steady_tolerance.kinetic, 100 * c.steady_tolerance.centre, c.steady_tolerance.angle_deg);
+  log_phases(log.f, ph, spinup_min, spinup_max, c, o.init_from);
+  if (judge) log_judging(log.f, judge_every, c);
   if (o.resume) std::fprintf(log.f, "  resuming at step %lld\n", static_cast<long long>(s.step_count()));
   std::fflush(log.f);
 
@@ -192,9 +184,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
       sampling_decided = true;
       ph.spinup = k - ph.settle;
       progress.set_total(ph.total());
-      std::fprintf(log.f, "  t = %.6g s: spin-up ends after %.4g s (%.3g revolutions), %s; sampling starts\n", s.time(),
-                   static_cast<double>(ph.spinup) * c.dt, static_cast<double>(ph.spinup) * c.dt / period,
-                   v.steady ? "steady" : "NOT steady by the spin-up's limit (run.spinup_max_revolutions)");
+      log_spinup_end(log.f, s.time(), ph, c, v.steady);
     }
     std::fflush(log.f);
   };
@@ -236,8 +226,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
         std::vector<std::pair<std::string, double>> verdict;
         if (judge) {
           const SteadinessVerdict& v = judge->verdict();
-          verdict = {{"steady", v.judged ? (v.steady ? 1.0 : 0.0) : -1.0}, {"kinetic_drift", v.kinetic_drift},
-                     {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
+          verdict = verdict_attributes(v);
           steady_snapshots += v.judged && v.steady;
         }
         if (c.write_snapshots || fields) {
@@ -286,9 +275,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
   writer.write(capture_snapshot(s, c.rpm, c.write_contacts), final_file, c.snapshots);
   progress.finish(s.step_count(), s.time());
   if (judge)
-    std::fprintf(log.f, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
-                 static_cast<double>(ph.spinup) * c.dt, static_cast<double>(ph.spinup) * c.dt / period,
-                 static_cast<long long>(steady_snapshots), static_cast<long long>(c.snapshots), judge->verdict().text().c_str());
+    log_steadiness_summary(log.f, ph, c, steady_snapshots, judge->verdict());
   if (team.adapting()) {
     std::string by_team;
     const auto& steps = team.steps_by_team();

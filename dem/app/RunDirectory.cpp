@@ -49,4 +49,38 @@ LogFile::LogFile(const std::string& path) : f(std::fopen(path.c_str(), "a")) {
 }
 LogFile::~LogFile() { std::fclose(f); }
 
+void log_phases(std::FILE* log, const Phases& ph, std::int64_t spinup_min, std::int64_t spinup_max, const CaseConfig& c,
+                const std::string& init_from) {
+  std::fprintf(log, "  phases [steps]: settle %lld, spin-up %lld%s, sampling %lld (%lld snapshots every %lld)%s%s\n",
+               static_cast<long long>(ph.settle), static_cast<long long>(spinup_min),
+               c.spinup_until_steady ? (" or more, until steady (at most " + std::to_string(spinup_max) + ")").c_str() : "",
+               static_cast<long long>(ph.sampling), static_cast<long long>(c.snapshots),
+               static_cast<long long>(c.sample_interval), init_from.empty() ? "" : ", from ", init_from.c_str());
+}
+
+void log_judging(std::FILE* log, std::int64_t judge_every, const CaseConfig& c) {
+  std::fprintf(log, "  steadiness: judged every %lld steps on the drift over half a revolution; tolerances: kinetic "
+               "energy %.3g %%, centre of mass %.3g %% R, angle of repose %.3g deg\n", static_cast<long long>(judge_every),
+               100 * c.steady_tolerance.kinetic, 100 * c.steady_tolerance.centre, c.steady_tolerance.angle_deg);
+}
+
+void log_spinup_end(std::FILE* log, double time, const Phases& ph, const CaseConfig& c, bool steady) {
+  const double spin = static_cast<double>(ph.spinup) * c.dt;
+  std::fprintf(log, "  t = %.6g s: spin-up ends after %.4g s (%.3g revolutions), %s; sampling starts\n", time, spin,
+               spin * c.rpm / 60.0, steady ? "steady" : "NOT steady by the spin-up's limit (run.spinup_max_revolutions)");
+}
+
+void log_steadiness_summary(std::FILE* log, const Phases& ph, const CaseConfig& c, std::int64_t steady_snapshots,
+                            const SteadinessVerdict& end) {
+  const double spin = static_cast<double>(ph.spinup) * c.dt;
+  std::fprintf(log, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
+               spin, spin * c.rpm / 60.0, static_cast<long long>(steady_snapshots), static_cast<long long>(c.snapshots),
+               end.text().c_str());
+}
+
+std::vector<std::pair<std::string, double>> verdict_attributes(const SteadinessVerdict& v) {
+  return {{"steady", v.judged ? (v.steady ? 1.0 : 0.0) : -1.0}, {"kinetic_drift", v.kinetic_drift},
+          {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
+}
+
 }  // namespace rheodrum

@@ -1,12 +1,17 @@
 #pragma once
 // What every engine's run shares (Run.hpp, dem/lammps/LammpsRun.hpp): its phases, its output
 // directory (created, checked writable, a finished or started run refused without --resume),
-// its log and the case file as run.
+// the case file as run, its log and the lines both engines write to it, and the steadiness
+// verdict's attributes of a snapshot.
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "CaseConfig.hpp"
 #include "Run.hpp"
+#include "Steadiness.hpp"
 
 namespace rheodrum {
 
@@ -37,5 +42,18 @@ struct LogFile {
   LogFile& operator=(const LogFile&) = delete;
   std::FILE* f;
 };
+
+// The log's lines: the phases (spin-up from its minimum to its limit when it lasts until
+// steady); how steadiness is judged; the end of a spin-up until steady, at `time`; the
+// steadiness summary at the end of the run.
+void log_phases(std::FILE* log, const Phases& ph, std::int64_t spinup_min, std::int64_t spinup_max, const CaseConfig& c,
+                const std::string& init_from);
+void log_judging(std::FILE* log, std::int64_t judge_every, const CaseConfig& c);
+void log_spinup_end(std::FILE* log, double time, const Phases& ph, const CaseConfig& c, bool steady);
+void log_steadiness_summary(std::FILE* log, const Phases& ph, const CaseConfig& c, std::int64_t steady_snapshots,
+                            const SteadinessVerdict& end);
+
+// A snapshot's attributes of the run's verdict when it was taken (docs/dem-output.md).
+std::vector<std::pair<std::string, double>> verdict_attributes(const SteadinessVerdict& v);
 
 }  // namespace rheodrum

@@ -294,22 +294,17 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
   std::fprintf(log.f, "%s rheodrum dem %s: %s run in %s on LAMMPS (%s), %lld beads, dt = %.6g s\n", now_text().c_str(),
                RHEODRUM_VERSION, o.resume ? "resumed" : (o.init_from.empty() ? "fresh" : "chained"), o.out_dir.c_str(),
                command.c_str(), static_cast<long long>(n), c.dt);
-  std::fprintf(log.f, "  phases [steps]: settle %lld, spin-up %lld%s, sampling %lld (%lld snapshots every %lld)%s%s\n",
-               static_cast<long long>(ph.settle), static_cast<long long>(spinup_min),
-               c.spinup_until_steady ? (" or more, until steady (at most " + std::to_string(spinup_max) + ")").c_str() : "",
-               static_cast<long long>(ph.sampling), static_cast<long long>(c.snapshots),
-               static_cast<long long>(c.sample_interval), o.init_from.empty() ? "" : ", from ", o.init_from.c_str());
+  log_phases(log.f, ph, spinup_min, spinup_max, c, o.init_from);
   std::string pair_law = law.pair_style;
   std::replace(pair_law.begin(), pair_law.end(), '\n', ';');
   std::fprintf(log.f, "  LAMMPS: %s; wall fix %s; one LAMMPS process for the run, its restart files every %lld steps (for --resume)\n",
                pair_law.c_str(), law.wall_model.c_str(), static_cast<long long>(c.checkpoint_interval));
-  if (judge)
-    std::fprintf(log.f, "  steadiness: judged every %lld steps on the drift over half a revolution; tolerances: kinetic "
-                 "energy %.3g %%, centre of mass %.3g %% R, angle of repose %.3g deg; past its minimum a spin-up until "
-                 "steady goes on %lld steps at a time, and ends at the first of their ends where the flow is steady\n",
-                 static_cast<long long>(judge_every),
-                 100 * c.steady_tolerance.kinetic, 100 * c.steady_tolerance.centre, c.steady_tolerance.angle_deg,
-                 static_cast<long long>(spinup_chunk));
+  if (judge) {
+    log_judging(log.f, judge_every, c);
+    if (c.spinup_until_steady)
+      std::fprintf(log.f, "  past its minimum the spin-up goes on %lld steps at a time, and ends at the first of their "
+                   "ends where the flow is steady\n", static_cast<long long>(spinup_chunk));
+  }
   if (o.resume) std::fprintf(log.f, "  resuming at step %lld\n", static_cast<long long>(st.step));
   std::fflush(log.f);
 
@@ -367,8 +362,7 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
         std::vector<std::pair<std::string, double>> verdict;
         if (judge) {
           const SteadinessVerdict& v = judge->verdict();
-          verdict = {{"steady", v.judged ? (v.steady ? 1.0 : 0.0) : -1.0}, {"kinetic_drift", v.kinetic_drift},
-                     {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
+          verdict = verdict_attributes(v);
           st.steady_snapshots += v.judged && v.steady;
         }
         writer.write(snap, SnapshotWriter::snapshot_name(index), index, verdict);
@@ -453,10 +447,7 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
       st.sampling_decided = true;
       ph.spinup = st.step - ph.settle;
       progress.set_total(ph.total());
-      std::fprintf(log.f, "  t = %.6g s: spin-up ends after %.4g s (%.3g revolutions), %s; sampling starts\n",
-                   static_cast<double>(st.step) * c.dt, static_cast<double>(ph.spinup) * c.dt,
-                   static_cast<double>(ph.spinup) * c.dt / period,
-                   steady ? "steady" : "NOT steady by the spin-up's limit (run.spinup_max_revolutions)");
+      log_spinup_end(log.f, static_cast<double>(st.step) * c.dt, ph, c, steady);
       commit(st.step, st.restart);
     }
   }
@@ -477,10 +468,7 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
   progress.finish(st.step, static_cast<double>(st.step) * c.dt);
   const double rate = timing.loop_seconds > 0 ? timing.particle_steps / timing.loop_seconds : 0;
   if (judge)
-    std::fprintf(log.f, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
-                 static_cast<double>(ph.spinup) * c.dt, static_cast<double>(ph.spinup) * c.dt / period,
-                 static_cast<long long>(st.steady_snapshots), static_cast<long long>(c.snapshots),
-                 judge->verdict().text().c_str());
+    log_steadiness_summary(log.f, ph, c, st.steady_snapshots, judge->verdict());
   std::fprintf(log.f, "  LAMMPS in this invocation: %.4g s in its loops (%.3g s of them writing %lld snapshot dumps, "
                "%.4g MB of text), %.3g s converting them into snapshots\n", timing.loop_seconds, timing.output_seconds,
                static_cast<long long>(converted), dumped_bytes / 1e6, convert_seconds);
