@@ -87,6 +87,9 @@ std::string lammps_command(const LammpsOptions& o) {
   for (const char* style : {"gran/hooke/history", "wall/gran/region", "nve/sphere", "pair/local", "property/local"})
     if (help.find(style) == std::string::npos)
       throw LammpsError(found + ": has no style " + style + " (LAMMPS built without the GRANULAR package?)");
+  if (!o.launcher.empty() && o.np > 0)
+    throw LammpsError("--np " + std::to_string(o.np) + " and --launcher '" + o.launcher +
+                      "': give one (the launcher's own arguments say how many ranks)");
   std::string launcher = o.launcher;
   if (launcher.empty() && o.np > 0) launcher = "mpirun -np " + std::to_string(o.np);
   if (!launcher.empty()) {
