@@ -84,7 +84,7 @@ std::string lammps_command(const LammpsOptions& o) {
   std::string help;
   const int rc = run_command(shell_quote(found) + " -h", [&](const std::string& l) { help += l + "\n"; });
   if (rc != 0) throw LammpsError(found + " -h: exits with " + std::to_string(rc) + ": is it LAMMPS?");
-  for (const char* style : {"gran/hooke/history", "wall/gran/region", "nve/sphere", "pair/local", "property/local"})
+  for (const char* style : {"granular", "wall/gran/region", "nve/sphere", "pair/local", "property/local"})
     if (help.find(style) == std::string::npos)
       throw LammpsError(found + ": has no style " + style + " (LAMMPS built without the GRANULAR package?)");
   if (!o.launcher.empty() && o.np > 0)
