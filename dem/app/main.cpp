@@ -16,6 +16,7 @@
 #include "FieldsWriter.hpp"
 #include "Hdf5File.hpp"
 #include "LammpsCollision.hpp"
+#include "LammpsFiles.hpp"
 #include "LammpsRun.hpp"
 #include "Homogeniser.hpp"
 #include "Progress.hpp"
@@ -231,6 +232,11 @@ int main(int argc, char** argv) {
   info->add_option("case", info_case, "Case file (TOML)")->required();
   info->add_option("--set", info_overrides, "Override a case key: section.key=value");
 
+  std::string data_state, data_out;
+  CLI::App* data = app.add_subcommand("lammps-data", "A state (final.h5 or a snapshot) as a LAMMPS data file (atom_style sphere)");
+  data->add_option("state", data_state, "final.h5 or snapshot_NNNNN.h5")->required()->check(CLI::ExistingFile);
+  data->add_option("out", data_out, "The data file to write")->required();
+
   std::vector<std::string> hom_runs;
   std::string hom_out = "dem.h5", hom_kernel = "box", hom_protocol = "stream", hom_regression = "per-component",
               hom_axial = "zero";
@@ -310,6 +316,13 @@ int main(int argc, char** argv) {
       }
       write_fields(hom_out, runs, hom);
       std::printf("%s: %zu run(s) written\n", hom_out.c_str(), runs.size());
+    } else if (*data) {
+      SnapshotData state = read_snapshot(data_state, false, true);
+      SystemParameters p;
+      p.drum_radius = state.drum_radius, p.length_z = state.length_z;
+      p.bead_diameter = state.bead_diameter, p.bead_density = state.bead_density;
+      write_lammps_data(data_out, state, p);
+      std::printf("%s: %zu beads\n", data_out.c_str(), state.particles());
     } else if (*info) {
       return info_command(info_case, info_overrides);
     } else if (*contact) {
