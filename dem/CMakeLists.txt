@@ -39,7 +39,7 @@ add_library(rheodrum_dem STATIC
   app/ContactExperiment.cpp
   app/Progress.cpp
   app/Run.cpp
-  app/RunDirectory.cpp
+  app/RunShared.cpp
   app/SnapshotCapture.cpp
   app/Steadiness.cpp
 )

@@ -13,9 +13,8 @@
 #include "FieldsWriter.hpp"
 #include "Homogeniser.hpp"
 #include "SnapshotCapture.hpp"
-#include "LatticeFill.hpp"
 #include "Progress.hpp"
-#include "RunDirectory.hpp"
+#include "RunShared.hpp"
 #include "Steadiness.hpp"
 #include "SnapshotWriter.hpp"
 #include "TeamGovernor.hpp"
@@ -73,14 +72,10 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
 
   SystemParameters sp = c.system_parameters();
   sp.sort_particles = true;  // beads stored in space order (speed only; ids are what outputs name)
-  Phases ph;
-  ph.settle = o.init_from.empty() ? steps_for(c.settle_time, c.dt) : 0;
-  ph.spinup = steps_for(c.spinup_time, c.dt);
-  ph.sampling = c.snapshots * c.sample_interval;
-  const std::int64_t spinup_min = ph.spinup, spinup_max = steps_for(c.spinup_max_time, c.dt);
-  // Until the spin-up has been judged steady, sampling is put off to the latest it may start.
-  bool sampling_decided = !c.spinup_until_steady;
-  if (!sampling_decided) ph.spinup = spinup_max;
+  const RunPlan plan = plan_run(c, !o.init_from.empty());
+  Phases ph = plan.phases;
+  const std::int64_t spinup_min = plan.spinup_min, spinup_max = plan.spinup_max;
+  bool sampling_decided = plan.sampling_decided;
   // The case, and where the run starts from, identify it: resume refuses anything else.
   const std::uint64_t fingerprint =
       fnv1a(o.init_from.data(), o.init_from.size(), fnv1a(c.source.data(), c.source.size()));
@@ -96,10 +91,9 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
     fields = std::make_unique<BinAccumulator>(
         DrumGeometry{sp.bead_diameter, sp.bead_density, sp.drum_radius, sp.length_z}, hom);
   // Steadiness is judged while the drum turns: during the spin-up and the sampling.
-  const double period = c.rpm > 0 ? 60.0 / c.rpm : 0.0;
-  std::unique_ptr<SteadinessJudge> judge;
-  const std::int64_t judge_every = period > 0 ? steadiness_interval(period, c.dt) : 0;
-  if (period > 0) judge = std::make_unique<SteadinessJudge>(period, sp.drum_radius, c.steady_tolerance);
+  Judging judging = make_judging(c);
+  std::unique_ptr<SteadinessJudge>& judge = judging.judge;
+  const std::int64_t judge_every = judging.every;
   std::int64_t steady_snapshots = 0;
   const auto run_state = [&] {
     std::vector<char> phase(sizeof(std::int64_t) * 3);
@@ -129,12 +123,7 @@ RunResult run_case(const CaseConfig& c, const RunOptions& o) {
                      std::to_string(n_beads));
     s.set_clock(0, 0.0);
   } else {
-    FillParameters fp{n_beads, sp.bead_diameter, sp.drum_radius, sp.length_z, c.initial_speed, c.seed};
-    try {
-      lattice_fill(fp, s.particles());
-    } catch (const std::invalid_argument& e) {
-      throw RunError(std::string("drum.fill / beads.count: ") + e.what());
-    }
+    fill_beads(c, s.particles());
     s.set_omega(0.0);
     s.initialise(true);
   }

@@ -14,9 +14,8 @@
 #include "Checkpoint.hpp"
 #include "FileCommit.hpp"
 #include "LammpsFiles.hpp"
-#include "LatticeFill.hpp"
 #include "Progress.hpp"
-#include "RunDirectory.hpp"
+#include "RunShared.hpp"
 #include "SnapshotCapture.hpp"
 #include "SnapshotWriter.hpp"
 #include "Steadiness.hpp"
@@ -105,6 +104,14 @@ struct Start {
   std::int64_t step = 0;
 };
 
+// An equal-style variable `name`: the first step after the current one that is origin + k·every
+// with k ≥ 1 (a dump's or a print's next step; origin may be a variable, v_...).
+std::string next_step_variable(const std::string& name, const std::string& origin, std::int64_t every) {
+  const std::string e = std::to_string(every), k = "v_" + name + "_k";
+  return "variable " + name + "_k equal floor((step-" + origin + ")/" + e + "+1)\nvariable " + name + " equal " +
+         origin + "+" + e + "*(" + k + "*(" + k + ">=1)+(" + k + "<1))\n";
+}
+
 // Everything a session defines once: the drum, the law, the integrator, the bed measures, the
 // dumps (at the steps of v_next_snapshot: none until sampling_from is set) and the restart files.
 // The drum is at rest until settle_end; measures from there on, every measure_every steps.
@@ -132,17 +139,12 @@ std::string setup_commands(const Start& start, const CaseConfig& c, const System
     << "region drum cylinder z 0 0 " << num(p.drum_radius) << " INF INF side in rotate v_theta 0 0 0 0 0 1\n"
     << "fix wall all wall/gran/region " << law.wall_model << " region drum contacts\n";
   if (measure_every > 0) {
-    const std::string e = std::to_string(measure_every);
     x << "compute kinetic all ke\ncompute rotational all erotate/sphere\n"
-      << "variable measure_k equal floor((step-" << settle << ")/" << e << "+1)\n"
-      << "variable next_measure equal " << settle << "+" << e << "*(v_measure_k*(v_measure_k>=1)+(v_measure_k<1))\n"
+      << next_step_variable("next_measure", settle, measure_every)
       << "fix bed all print v_next_measure \"$(step) $(c_kinetic:%.17g) $(c_rotational:%.17g) $(xcm(all,x):%.17g) "
          "$(xcm(all,y):%.17g)\" file lammps/bed.txt screen no\n";
   }
-  const std::string every = std::to_string(c.sample_interval);
-  x << "variable sampling_from equal 1e15\n"
-    << "variable snapshot_k equal floor((step-v_sampling_from)/" << every << "+1)\n"
-    << "variable next_snapshot equal v_sampling_from+" << every << "*(v_snapshot_k*(v_snapshot_k>=1)+(v_snapshot_k<1))\n"
+  x << "variable sampling_from equal 1e15\n" << next_step_variable("next_snapshot", "v_sampling_from", c.sample_interval)
     << "dump beads all custom 1 lammps/dumps/atoms.*.txt " << lammps_atom_columns << "\n"
     << "dump_modify beads every v_next_snapshot format float %.17g\n";
   if (c.write_contacts)
@@ -231,14 +233,11 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
   SystemParameters sp = c.system_parameters();
   const System s(sp);
   const LammpsContactLaw law = lammps_contact_law(s);
-  Phases ph;
-  ph.settle = o.init_from.empty() ? steps_for(c.settle_time, c.dt) : 0;
-  ph.spinup = steps_for(c.spinup_time, c.dt);
-  ph.sampling = c.snapshots * c.sample_interval;
-  const std::int64_t spinup_min = ph.spinup, spinup_max = steps_for(c.spinup_max_time, c.dt);
+  const RunPlan plan = plan_run(c, !o.init_from.empty());
+  Phases ph = plan.phases;
+  const std::int64_t spinup_min = plan.spinup_min, spinup_max = plan.spinup_max;
   RunState st;
-  st.sampling_decided = !c.spinup_until_steady;
-  if (!st.sampling_decided) ph.spinup = spinup_max;
+  st.sampling_decided = plan.sampling_decided;
   const std::string engine_tag = "lammps";
   st.fingerprint = fnv1a(o.init_from.data(), o.init_from.size(),
                          fnv1a(c.source.data(), c.source.size(), fnv1a(engine_tag.data(), engine_tag.size())));
@@ -246,10 +245,9 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
   LogFile log(o.out_dir + "/log.txt");
   write_case_file(o.out_dir, c.source);
   const std::int64_t n = c.resolved_bead_count();
-  const double period = c.rpm > 0 ? 60.0 / c.rpm : 0.0;
-  std::unique_ptr<SteadinessJudge> judge;
-  const std::int64_t judge_every = period > 0 ? steadiness_interval(period, c.dt) : 0;
-  if (period > 0) judge = std::make_unique<SteadinessJudge>(period, sp.drum_radius, c.steady_tolerance);
+  Judging judging = make_judging(c);
+  std::unique_ptr<SteadinessJudge>& judge = judging.judge;
+  const std::int64_t judge_every = judging.every;
 
   // Past the spin-up's minimum, a spin-up until steady goes on in tenths of a revolution: the
   // verdict at the end of each decides whether sampling starts.
@@ -278,12 +276,7 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
                        std::to_string(n));
     } else {
       System filled(sp);
-      FillParameters fp{n, sp.bead_diameter, sp.drum_radius, sp.length_z, c.initial_speed, c.seed};
-      try {
-        lattice_fill(fp, filled.particles());
-      } catch (const std::invalid_argument& e) {
-        throw RunError(std::string("drum.fill / beads.count: ") + e.what());
-      }
+      fill_beads(c, filled.particles());
       state = capture_snapshot(filled, 0.0, false);
       state.path = "the lattice fill of " + o.out_dir;
     }

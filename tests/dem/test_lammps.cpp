@@ -3,8 +3,6 @@
 // from a run of our engine.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 

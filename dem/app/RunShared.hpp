@@ -1,10 +1,12 @@
 #pragma once
-// What every engine's run shares (Run.hpp, dem/lammps/LammpsRun.hpp): its phases, its output
-// directory (created, checked writable, a finished or started run refused without --resume),
-// the case file as run, its log and the lines both engines write to it, and the steadiness
-// verdict's attributes of a snapshot.
+// What every engine's run shares (Run.hpp, dem/lammps/LammpsRun.hpp): its phases from the case,
+// the steadiness judge, the fill, its output directory (created, checked writable, a finished or
+// started run refused without --resume), the case file as run, its log and the lines both
+// engines write to it, and the steadiness verdict's attributes of a snapshot.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +27,26 @@ struct Phases {
 };
 
 inline std::int64_t steps_for(double seconds, double dt) { return std::llround(seconds / dt); }
+
+// A run's phases from its case: no settling when it starts from another run (chained); the
+// spin-up from its minimum to its limit. Until a spin-up that lasts until steady has been judged
+// steady, sampling is put off to the latest it may start (phases.spinup = the limit).
+struct RunPlan {
+  Phases phases;
+  std::int64_t spinup_min = 0, spinup_max = 0;
+  bool sampling_decided = true;
+};
+RunPlan plan_run(const CaseConfig& c, bool chained);
+
+// The judge of a turning drum's steadiness (none at rest) and the steps between its measures.
+struct Judging {
+  std::unique_ptr<SteadinessJudge> judge;
+  std::int64_t every = 0;
+};
+Judging make_judging(const CaseConfig& c);
+
+// The case's beads on the lattice, with its random velocities; the error names the keys.
+void fill_beads(const CaseConfig& c, ParticleData& pd);
 
 // "2026-12-18 03:10:15 UTC"
 std::string now_text();

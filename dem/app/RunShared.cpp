@@ -1,14 +1,45 @@
-#include "RunDirectory.hpp"
+#include "RunShared.hpp"
 
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 
 #include "FileCommit.hpp"
+#include "LatticeFill.hpp"
 
 namespace rheodrum {
 
 namespace fs = std::filesystem;
+
+RunPlan plan_run(const CaseConfig& c, bool chained) {
+  RunPlan r;
+  r.phases.settle = chained ? 0 : steps_for(c.settle_time, c.dt);
+  r.phases.spinup = r.spinup_min = steps_for(c.spinup_time, c.dt);
+  r.phases.sampling = c.snapshots * c.sample_interval;
+  r.spinup_max = steps_for(c.spinup_max_time, c.dt);
+  r.sampling_decided = !c.spinup_until_steady;
+  if (!r.sampling_decided) r.phases.spinup = r.spinup_max;
+  return r;
+}
+
+Judging make_judging(const CaseConfig& c) {
+  Judging j;
+  if (!(c.rpm > 0)) return j;
+  const double period = 60.0 / c.rpm;
+  j.every = steadiness_interval(period, c.dt);
+  j.judge = std::make_unique<SteadinessJudge>(period, c.system_parameters().drum_radius, c.steady_tolerance);
+  return j;
+}
+
+void fill_beads(const CaseConfig& c, ParticleData& pd) {
+  const SystemParameters sp = c.system_parameters();
+  const FillParameters fp{c.resolved_bead_count(), sp.bead_diameter, sp.drum_radius, sp.length_z, c.initial_speed, c.seed};
+  try {
+    lattice_fill(fp, pd);
+  } catch (const std::invalid_argument& e) {
+    throw RunError(std::string("drum.fill / beads.count: ") + e.what());
+  }
+}
 
 std::string now_text() {
   const std::time_t t = std::time(nullptr);
