@@ -2,12 +2,19 @@
 //   stability state --law JopMuI --coefficients FILE --I 0.01 [--p 1000] [--levels 8,16,32] [--nonlocal-A 0.48]
 //   stability map dem.h5 --law JopMuI --coefficients FILE [-o stability.h5] [--levels 8,16]
 //   stability dispersion --coefficients FILE --I 0.001 [--p 1000] [--A 0.48] [-o table.tsv]
+//   stability shear --law JopMuI --coefficients FILE --I 0.005 [--p 1000] [--box 32] [--levels 16,32,64]
+//       [--modes 8:1,1:10] [--dt 1e-5,1e-4] [-o shear.json]
 // For a frozen uniform state (a law at I and p, with a regularisation) on a periodic box of side
 // --box bead diameters, the largest growth rate at each grid level: bounded where the state is
 // well-posed (C < 0), growing as the square of the largest resolved wavenumber where it is not.
 // `dispersion`: the short-wave growth rate against k of the Jop law and of the non-local
 // fluidity built on it (μs = μ₁, μ₂, I₀ of the file's JopMuICoeffs, and A) on the same state,
 // from the frozen-coefficient formulas of MuILaws.hpp (no eigen solve).
+// `shear`: the state as uniform simple shear u = γ̇ y e_x in a periodic box of N × N cells (the
+// verification case continuum/verification/shear-growth): for each lattice wave (m, n), k = 2π (m, n)/L,
+// the semi-discrete rate of OpenFOAM's collocated grid with the viscosity at cells or at faces
+// beside the continuous one (muI::collocated_growth_rate), the fastest wave of each, and with --dt
+// what implicit Euler makes of them (muI::euler_step_rates).
 #include <CLI/CLI.hpp>
 #include <slepcsys.h>
 
@@ -96,6 +103,105 @@ int dispersion(const std::string& file, double I, double p, double A, const std:
   }
 }
 
+// One wave of the sheared box: its rates for each stencil, and per time step what Euler makes of them.
+struct ShearWave {
+  int m, n;
+};
+
+std::string shear_json_wave(const muI::FrozenState& s, const ShearWave& w, double L, int N,
+                            const std::vector<double>& dts) {
+  const double two_pi = 2.0 * 3.14159265358979323846, h = L / N, kx = two_pi * w.m / L, ky = two_pi * w.n / L;
+  const double lap = 4.0 / (h * h) * (std::pow(std::sin(0.5 * kx * h), 2) + std::pow(std::sin(0.5 * ky * h), 2));
+  const struct { const char* name; muI::ViscosityStencil st; } stencils[] = {
+      {"continuous", muI::ViscosityStencil::continuous}, {"cell", muI::ViscosityStencil::cell},
+      {"face", muI::ViscosityStencil::face}};
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "{\"m\": %d, \"n\": %d, \"kx\": %.9g, \"ky\": %.9g, \"laplacian\": %.9g", w.m, w.n, kx,
+                ky, lap);
+  std::string out = buf;
+  for (const auto& st : stencils) {
+    const double r = muI::collocated_growth_rate(s, 0.0, 1.0, kx, ky, h, st.st);
+    std::snprintf(buf, sizeof buf, ", \"%s\": %.9g", st.name, r);
+    out += buf;
+    if (st.st == muI::ViscosityStencil::continuous) continue;
+    std::string steps;
+    for (double dt : dts) {
+      const muI::StepRates e = muI::euler_step_rates(r, s.eta, lap, s.rho, dt);
+      std::snprintf(buf, sizeof buf, "%s{\"dt\": %.9g, \"lagged\": %.9g, \"implicit\": %.9g}", steps.empty() ? "" : ", ",
+                    dt, e.lagged, e.implicit);
+      steps += buf;
+    }
+    out += std::string(", \"") + st.name + "_euler\": [" + steps + "]";
+  }
+  return out + "}";
+}
+
+int shear(const GranularMaterial& m, double I, double p, double box, const std::vector<int>& levels,
+          const std::vector<std::string>& mode_args, const std::vector<double>& dts, const std::string& out) {
+  std::vector<ShearWave> modes;
+  for (const std::string& a : mode_args) {
+    ShearWave w{};
+    char tail = 0;
+    if (std::sscanf(a.c_str(), "%d:%d%c", &w.m, &w.n, &tail) != 2 || (w.m == 0 && w.n == 0))
+      throw std::runtime_error("--modes: '" + a + "' is not M:N with integers, not both 0 (e.g. 8:1)");
+    modes.push_back(w);
+  }
+  const muI::FrozenState s = frozen(m, I, p);
+  const double L = box * m.d, gd = I * std::sqrt(p / m.rho_p) / m.d;
+  std::printf("%s at I = %g, p = %g Pa as simple shear (gamma_dot = %.6g 1/s), box %g d: eta = %.5g Pa s, C(I) = %.4g\n",
+              m.law.name.c_str(), I, p, gd, box, s.eta, m.law.wellposedness(I));
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"law\": \"%s\", \"I\": %.9g, \"p\": %.9g, \"gamma_dot\": %.9g, \"eta\": %.9g, \"rho\": %.9g, "
+                "\"a\": %.9g, \"b\": %.9g, \"C\": %.9g, \"box\": %.9g, \"side\": %.9g, \"levels\": [",
+                m.law.name.c_str(), I, p, gd, s.eta, s.rho, s.a, s.b, m.law.wellposedness(I), box, L);
+  std::string json = buf;
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  for (std::size_t li = 0; li < levels.size(); ++li) {
+    const int N = levels[li];
+    const double h = L / N;
+    // The fastest lattice wave of each stencil (k and −k are one wave: m ≥ 0).
+    double best[3] = {-1e300, -1e300, -1e300};
+    ShearWave arg[3] = {};
+    const muI::ViscosityStencil sts[3] = {muI::ViscosityStencil::continuous, muI::ViscosityStencil::cell,
+                                          muI::ViscosityStencil::face};
+    for (int mx = 0; mx <= N / 2; ++mx)
+      for (int my = -N / 2 + 1; my <= N / 2; ++my) {
+        if (mx == 0 && my <= 0) continue;
+        for (int k = 0; k < 3; ++k) {
+          const double r = muI::collocated_growth_rate(s, 0.0, 1.0, two_pi * mx / L, two_pi * my / L, h, sts[k]);
+          if (r > best[k]) best[k] = r, arg[k] = ShearWave{mx, my};
+        }
+      }
+    std::printf("N = %d: fastest wave, continuous %+.5g 1/s at (%d, %d); cell viscosity %+.5g at (%d, %d); face "
+                "viscosity %+.5g at (%d, %d)\n", N, best[0], arg[0].m, arg[0].n, best[1], arg[1].m, arg[1].n, best[2],
+                arg[2].m, arg[2].n);
+    std::snprintf(buf, sizeof buf, "%s{\"N\": %d, \"h\": %.9g, \"fastest\": {\"continuous\": ", li ? ", " : "", N, h);
+    json += buf + shear_json_wave(s, arg[0], L, N, dts) + ", \"cell\": " + shear_json_wave(s, arg[1], L, N, dts) +
+            ", \"face\": " + shear_json_wave(s, arg[2], L, N, dts) + "}, \"modes\": [";
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      const ShearWave& w = modes[k];
+      const double kx = two_pi * w.m / L, ky = two_pi * w.n / L;
+      std::printf("  wave (%d, %d), %.3g cells per wavelength: continuous %+.5g, cell %+.5g, face %+.5g 1/s\n", w.m,
+                  w.n, N / std::hypot(double(w.m), double(w.n)),
+                  muI::collocated_growth_rate(s, 0, 1, kx, ky, h, sts[0]),
+                  muI::collocated_growth_rate(s, 0, 1, kx, ky, h, sts[1]),
+                  muI::collocated_growth_rate(s, 0, 1, kx, ky, h, sts[2]));
+      json += (k ? ", " : "") + shear_json_wave(s, w, L, N, dts);
+    }
+    json += "]}";
+  }
+  json += "]}\n";
+  if (!out.empty()) {
+    std::ofstream f(out + ".tmp");
+    f << json;
+    if (!f.flush()) throw std::runtime_error(out + ": cannot write");
+    f.close();
+    commit_file(out + ".tmp", out);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,6 +230,25 @@ int main(int argc, char** argv) {
   disp->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
   disp->add_option("--A", A, "The non-local amplitude A")->check(CLI::NonNegativeNumber)->capture_default_str();
   disp->add_option("-o,--out", out, "Table (TSV)");
+  std::vector<std::string> modes;
+  std::vector<double> dts;
+  CLI::App* sh = app.add_subcommand("shear", "The state as uniform simple shear on OpenFOAM's collocated grid: "
+                                             "rates per wave and stencil (continuum/verification/shear-growth)");
+  sh->add_option("--law", law, "JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI")->capture_default_str();
+  sh->add_option("--coefficients", coeffs, "OpenFOAM coefficient file (muIFits, muILiterature)")->required()
+      ->check(CLI::ExistingFile);
+  sh->add_option("--regularisation", reg, "none, viscosityCap (--nuMax) or minStrainRate (--gammaDotMin)")
+      ->check(CLI::IsMember({"none", "viscosityCap", "minStrainRate"}))->capture_default_str();
+  sh->add_option("--nuMax", nu_max, "[m2/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  sh->add_option("--gammaDotMin", gmin, "[1/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  sh->add_option("--I", I, "Inertial number")->check(CLI::PositiveNumber)->capture_default_str();
+  sh->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
+  sh->add_option("--box", box, "Periodic box side in bead diameters")->check(CLI::PositiveNumber)->capture_default_str();
+  sh->add_option("--levels", levels, "Grid sizes N")->delimiter(',')->check(CLI::Range(4, 1024));
+  sh->add_option("--modes", modes, "Waves M:N, k = 2 pi (M, N)/L")->delimiter(',');
+  sh->add_option("--dt", dts, "Time steps [s]: what implicit Euler makes of each rate")->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  sh->add_option("-o,--out", out, "JSON");
   CLI::App* st = app.get_subcommand("state");
   double nonlocal_A = -1;
   st->add_option("--nonlocal-A", nonlocal_A,
@@ -137,6 +262,15 @@ int main(int argc, char** argv) {
   mp->add_option("-o,--out", out, "Output HDF5")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (disp->parsed()) return dispersion(coeffs, I, p, A, disp->count("--out") ? out : "");
+  if (sh->parsed()) {
+    try {
+      return shear(material(law, coeffs, reg, nu_max, gmin), I, p, box, levels, modes, dts,
+                   sh->count("--out") ? out : "");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "stability: error: %s\n", e.what());
+      return 1;
+    }
+  }
   if (SlepcInitializeNoArguments()) return 1;
   int rc = 0;
   try {

@@ -194,6 +194,77 @@ inline double max_growth_rate(const FrozenState& s, double k, int n = 2001) {
   return best;
 }
 
+// The same short-wave problem on a uniform collocated finite-volume grid of spacing h, as
+// OpenFOAM discretises it (Gauss linear gradient, linear interpolation, compact Laplacian;
+// semi-discrete, the Rhie–Chow term O(Δt) dropped). The state's unit strain S (S:S = 2) is
+// given in the grid's axes: simple shear u = γ̇ y e_x has S_xx = 0, S_xy = 1. Each derivative has
+// its stencil's symbol: the compact Laplacian −|k̃|², k̃_j = (2/h) sin(k_j h/2); the cell gradient,
+// the divergence of interpolated values and the pressure force i k̂_j, k̂_j = sin(k_j h)/h.
+// Continuity is k̂·δu = 0, so δu = û t (t ⊥ k̂). The stress δτ − 2η δD = S σ, σ = a δp + b S:δD,
+// reaches the momentum through faces: on a face normal to e_j, force S e_j σ_j differenced
+// across the cell (symbol i o_j), σ_j made of derivatives q⁽ʲ⁾ there. With G = Σ_j o_j S e_j
+// (q⁽ʲ⁾·S·t), H = S k̂, K = |k̂|, n = k̂/K:
+//   ρλ = −η |k̃|² − b [t·G + a (t·H)(n·G) / (K − a n·H)].
+// - cell: the viscosity from the cell strain rate and interpolated (OpenFOAM's laminar stress):
+//   q⁽ʲ⁾ = k̂, o_j = k̂_j, so λ is the continuous formula at k̂ with the Laplacian at k̃: the
+//   growing part −b(...) loses cos²(k h/2) against η|k̃|², and growth, a few per cent of the two
+//   (N ≈ −0.026), needs some 20 cells per wavelength.
+// - face: the viscosity from each face's strain rate (the normal derivative compact, the others
+//   interpolated): q⁽ʲ⁾_j = k̃_j, q⁽ʲ⁾_m = k̂_m cos(k_j h/2), o_j = k̃_j.
+// - continuous: every symbol k (the formula above, `growth_rate`, in any frame).
+enum class ViscosityStencil { continuous, cell, face };
+
+inline double collocated_growth_rate(const FrozenState& s, double Sxx, double Sxy, double kx, double ky, double h,
+                                     ViscosityStencil stencil) {
+  const double k[2] = {kx, ky};
+  double kt[2], kh[2], c[2];
+  for (int j = 0; j < 2; ++j) {
+    const bool exact = stencil == ViscosityStencil::continuous;
+    kt[j] = exact ? k[j] : 2.0 / h * std::sin(0.5 * k[j] * h);
+    c[j] = exact ? 1.0 : std::cos(0.5 * k[j] * h);
+    kh[j] = kt[j] * c[j];
+  }
+  const double S[2][2] = {{Sxx, Sxy}, {Sxy, -Sxx}};
+  const double lap = kt[0] * kt[0] + kt[1] * kt[1];
+  const double K = std::sqrt(kh[0] * kh[0] + kh[1] * kh[1]);
+  if (K == 0.0) return -s.eta * lap / s.rho;  // a wave the cell gradient cannot see: Newtonian
+  const double n[2] = {kh[0] / K, kh[1] / K}, t[2] = {-n[1], n[0]};
+  const double St[2] = {S[0][0] * t[0] + S[0][1] * t[1], S[1][0] * t[0] + S[1][1] * t[1]};
+  double G[2] = {0.0, 0.0};
+  for (int j = 0; j < 2; ++j) {
+    double q[2], o;
+    if (stencil == ViscosityStencil::face) {
+      for (int m = 0; m < 2; ++m) q[m] = m == j ? kt[m] : kh[m] * c[j];
+      o = kt[j];
+    } else {
+      q[0] = kh[0], q[1] = kh[1];
+      o = kh[j];
+    }
+    const double qSt = q[0] * St[0] + q[1] * St[1];
+    G[0] += o * S[0][j] * qSt;
+    G[1] += o * S[1][j] * qSt;
+  }
+  const double H[2] = {S[0][0] * kh[0] + S[0][1] * kh[1], S[1][0] * kh[0] + S[1][1] * kh[1]};
+  const double tG = t[0] * G[0] + t[1] * G[1], nG = n[0] * G[0] + n[1] * G[1];
+  const double tH = t[0] * H[0] + t[1] * H[1], nH = n[0] * H[0] + n[1] * H[1];
+  return -(s.eta * lap + s.b * (tG + s.a * tH * nG / (K - s.a * nH))) / s.rho;
+}
+
+// What implicit Euler makes of a mode of semi-discrete rate λ whose isotropic viscous part is
+// −η|k̃|²/ρ (SPEC §6b): with τ = η|k̃|²Δt/ρ and N = −ρλ/(η|k̃|²), the per-step amplification
+//   the viscosity of the step's start (one outer corrector): g = (1 + τ(1 − N)) / (1 + τ),
+//   the viscosity converged within the step:                 g = 1 / (1 + τ N),
+// returned as rates ln|g|/Δt (the pressure's own lag, a factor a n·S·n per step, left out).
+struct StepRates {
+  double lagged, implicit;
+};
+inline StepRates euler_step_rates(double rate, double eta, double laplacian, double rho, double dt) {
+  const double tau = eta * laplacian * dt / rho, N = -rate * rho / (eta * laplacian);
+  StepRates r = {std::log(std::abs((1.0 + tau * (1.0 - N)) / (1.0 + tau))) / dt,
+                 std::log(std::abs(1.0 / (1.0 + tau * N))) / dt};
+  return r;
+}
+
 // The Jop law with a μ_∞ I term at large I (Barker & Gray 2017, above I₁ᴺ):
 // μ = (μ₁ I₀ + μ₂ I + μ_∞ I²) / (I₀ + I).
 struct JopInfinityLaw {

@@ -2,6 +2,7 @@
 // wmake does, to prove the header builds there.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "MuILaws.hpp"
@@ -57,4 +58,40 @@ TEST(MuI, ShortWaveGrowthMatchesWellPosedness) {
   const FrozenState newtonian = {1000.0, 2.0, 0.0, 0.0};
   for (double t : {0.0, 0.3, 0.8, 1.2})
     EXPECT_NEAR(growth_rate(newtonian, 50 * std::cos(t), 50 * std::sin(t)), -2.0 / 1000.0 * 2500.0, 1e-9);
+}
+
+// The collocated grid's semi-discrete rate: the continuous formula as h → 0 for both stencils,
+// in any frame (simple shear is the principal frame turned by 45°); at finite h the cell
+// stencil is the continuous formula at k̂ with the Laplacian at k̃ (an independent evaluation in
+// the principal frame); in the 32 d box at I = 0.005 the cell stencil grows nowhere on 64
+// cells while the face stencil keeps the continuous growth of the (8, 1) wave within 20 %.
+TEST(MuI, CollocatedGrowthRateStencils) {
+  const FrozenState s = frozen_state(JopLaw::literature(), 0.005, 1000.0, 1500.0, 2500.0, 0.003);
+  const double L = 32 * 0.003, w = 2 * 3.14159265358979323846 / L, r = std::sqrt(0.5);
+  for (int mx : {1, 4, 8}) {
+    for (int my : {-3, 1, 8}) {
+      const double kx = w * mx, ky = w * my;
+      // principal frame: e1 = (1, 1)/√2, e2 = (−1, 1)/√2
+      const double exact = growth_rate(s, r * (kx + ky), r * (ky - kx));
+      const double scale = s.eta * (kx * kx + ky * ky) / s.rho;  // the rate is a difference of terms this size
+      for (ViscosityStencil st : {ViscosityStencil::continuous, ViscosityStencil::cell, ViscosityStencil::face})
+        EXPECT_NEAR(collocated_growth_rate(s, 0.0, 1.0, kx, ky, L / 16384, st), exact, 1e-5 * scale);
+      const double h = L / 32, khx = std::sin(kx * h) / h, khy = std::sin(ky * h) / h;
+      const double ktx = 2 / h * std::sin(0.5 * kx * h), kty = 2 / h * std::sin(0.5 * ky * h);
+      const double at_khat = growth_rate(s, r * (khx + khy), r * (khy - khx));
+      const double k2hat = khx * khx + khy * khy, k2tilde = ktx * ktx + kty * kty;
+      EXPECT_NEAR(collocated_growth_rate(s, 0.0, 1.0, kx, ky, h, ViscosityStencil::cell),
+                  at_khat - s.eta * (k2tilde - k2hat) / s.rho, 1e-9 * s.eta * k2tilde / s.rho);
+    }
+  }
+  double best_cell = -1e300;
+  for (int mx = 0; mx <= 32; ++mx)
+    for (int my = -31; my <= 32; ++my)
+      if (mx || my > 0)
+        best_cell = std::max(best_cell, collocated_growth_rate(s, 0, 1, w * mx, w * my, L / 64, ViscosityStencil::cell));
+  EXPECT_LT(best_cell, 0.0);
+  const double cont = collocated_growth_rate(s, 0, 1, 8 * w, w, L / 64, ViscosityStencil::continuous);
+  const double face = collocated_growth_rate(s, 0, 1, 8 * w, w, L / 64, ViscosityStencil::face);
+  EXPECT_GT(cont, 1000.0);
+  EXPECT_NEAR(face / cont, 1.0, 0.2);
 }
