@@ -3,7 +3,7 @@
 //   stability map dem.h5 --law JopMuI --coefficients FILE [-o stability.h5] [--levels 8,16]
 //   stability dispersion --coefficients FILE --I 0.001 [--p 1000] [--A 0.48] [-o table.tsv]
 //   stability shear --law JopMuI --coefficients FILE --I 0.005 [--p 1000] [--box 32] [--levels 16,32,64]
-//       [--modes 8:1,1:10] [--dt 1e-5,1e-4] [-o shear.json]
+//       [--modes 8:1,1:10] [--dt 1e-5,1e-4] [--outer 1,8] [-o shear.json]
 // For a frozen uniform state (a law at I and p, with a regularisation) on a periodic box of side
 // --box bead diameters, the largest growth rate at each grid level: bounded where the state is
 // well-posed (C < 0), growing as the square of the largest resolved wavenumber where it is not.
@@ -14,7 +14,7 @@
 // verification case continuum/verification/shear-growth): for each lattice wave (m, n), k = 2π (m, n)/L,
 // the semi-discrete rate of OpenFOAM's collocated grid with the viscosity at cells or at faces
 // beside the continuous one (muI::collocated_growth_rate), the fastest wave of each, and with --dt
-// what implicit Euler makes of them (muI::euler_step_rates).
+// (and --outer) the rate through granularInterFoam's time step (muI::collocated_step_rate).
 #include <CLI/CLI.hpp>
 #include <slepcsys.h>
 
@@ -109,35 +109,34 @@ struct ShearWave {
 };
 
 std::string shear_json_wave(const muI::FrozenState& s, const ShearWave& w, double L, int N,
-                            const std::vector<double>& dts) {
+                            const std::vector<double>& dts, const std::vector<int>& outers) {
   const double two_pi = 2.0 * 3.14159265358979323846, h = L / N, kx = two_pi * w.m / L, ky = two_pi * w.n / L;
-  const double lap = 4.0 / (h * h) * (std::pow(std::sin(0.5 * kx * h), 2) + std::pow(std::sin(0.5 * ky * h), 2));
   const struct { const char* name; muI::ViscosityStencil st; } stencils[] = {
       {"continuous", muI::ViscosityStencil::continuous}, {"cell", muI::ViscosityStencil::cell},
       {"face", muI::ViscosityStencil::face}};
   char buf[256];
-  std::snprintf(buf, sizeof buf, "{\"m\": %d, \"n\": %d, \"kx\": %.9g, \"ky\": %.9g, \"laplacian\": %.9g", w.m, w.n, kx,
-                ky, lap);
+  std::snprintf(buf, sizeof buf, "{\"m\": %d, \"n\": %d, \"kx\": %.9g, \"ky\": %.9g", w.m, w.n, kx, ky);
   std::string out = buf;
   for (const auto& st : stencils) {
-    const double r = muI::collocated_growth_rate(s, 0.0, 1.0, kx, ky, h, st.st);
-    std::snprintf(buf, sizeof buf, ", \"%s\": %.9g", st.name, r);
+    std::snprintf(buf, sizeof buf, ", \"%s\": %.9g", st.name, muI::collocated_growth_rate(s, 0.0, 1.0, kx, ky, h, st.st));
     out += buf;
     if (st.st == muI::ViscosityStencil::continuous) continue;
     std::string steps;
-    for (double dt : dts) {
-      const muI::StepRates e = muI::euler_step_rates(r, s.eta, lap, s.rho, dt);
-      std::snprintf(buf, sizeof buf, "%s{\"dt\": %.9g, \"lagged\": %.9g, \"implicit\": %.9g}", steps.empty() ? "" : ", ",
-                    dt, e.lagged, e.implicit);
-      steps += buf;
-    }
-    out += std::string(", \"") + st.name + "_euler\": [" + steps + "]";
+    for (double dt : dts)
+      for (int outer : outers) {
+        const muI::TimeStepping ts = {dt, outer};
+        std::snprintf(buf, sizeof buf, "%s{\"dt\": %.9g, \"outer\": %d, \"rate\": %.9g}", steps.empty() ? "" : ", ", dt,
+                      outer, muI::collocated_step_rate(s, 0.0, 1.0, kx, ky, h, st.st, ts));
+        steps += buf;
+      }
+    out += std::string(", \"") + st.name + "_steps\": [" + steps + "]";
   }
   return out + "}";
 }
 
 int shear(const GranularMaterial& m, double I, double p, double box, const std::vector<int>& levels,
-          const std::vector<std::string>& mode_args, const std::vector<double>& dts, const std::string& out) {
+          const std::vector<std::string>& mode_args, const std::vector<double>& dts, const std::vector<int>& outers,
+          const std::string& out) {
   std::vector<ShearWave> modes;
   for (const std::string& a : mode_args) {
     ShearWave w{};
@@ -177,8 +176,8 @@ int shear(const GranularMaterial& m, double I, double p, double box, const std::
                 "viscosity %+.5g at (%d, %d)\n", N, best[0], arg[0].m, arg[0].n, best[1], arg[1].m, arg[1].n, best[2],
                 arg[2].m, arg[2].n);
     std::snprintf(buf, sizeof buf, "%s{\"N\": %d, \"h\": %.9g, \"fastest\": {\"continuous\": ", li ? ", " : "", N, h);
-    json += buf + shear_json_wave(s, arg[0], L, N, dts) + ", \"cell\": " + shear_json_wave(s, arg[1], L, N, dts) +
-            ", \"face\": " + shear_json_wave(s, arg[2], L, N, dts) + "}, \"modes\": [";
+    json += buf + shear_json_wave(s, arg[0], L, N, dts, outers) + ", \"cell\": " + shear_json_wave(s, arg[1], L, N, dts, outers) +
+            ", \"face\": " + shear_json_wave(s, arg[2], L, N, dts, outers) + "}, \"modes\": [";
     for (std::size_t k = 0; k < modes.size(); ++k) {
       const ShearWave& w = modes[k];
       const double kx = two_pi * w.m / L, ky = two_pi * w.n / L;
@@ -187,7 +186,7 @@ int shear(const GranularMaterial& m, double I, double p, double box, const std::
                   muI::collocated_growth_rate(s, 0, 1, kx, ky, h, sts[0]),
                   muI::collocated_growth_rate(s, 0, 1, kx, ky, h, sts[1]),
                   muI::collocated_growth_rate(s, 0, 1, kx, ky, h, sts[2]));
-      json += (k ? ", " : "") + shear_json_wave(s, w, L, N, dts);
+      json += (k ? ", " : "") + shear_json_wave(s, w, L, N, dts, outers);
     }
     json += "]}";
   }
@@ -246,8 +245,10 @@ int main(int argc, char** argv) {
   sh->add_option("--box", box, "Periodic box side in bead diameters")->check(CLI::PositiveNumber)->capture_default_str();
   sh->add_option("--levels", levels, "Grid sizes N")->delimiter(',')->check(CLI::Range(4, 1024));
   sh->add_option("--modes", modes, "Waves M:N, k = 2 pi (M, N)/L")->delimiter(',');
-  sh->add_option("--dt", dts, "Time steps [s]: what implicit Euler makes of each rate")->delimiter(',')
+  std::vector<int> outers = {1};
+  sh->add_option("--dt", dts, "Time steps [s]: each wave's rate through granularInterFoam's step")->delimiter(',')
       ->check(CLI::PositiveNumber);
+  sh->add_option("--outer", outers, "Outer correctors per step (with --dt)")->delimiter(',')->check(CLI::Range(1, 100));
   sh->add_option("-o,--out", out, "JSON");
   CLI::App* st = app.get_subcommand("state");
   double nonlocal_A = -1;
@@ -264,7 +265,7 @@ int main(int argc, char** argv) {
   if (disp->parsed()) return dispersion(coeffs, I, p, A, disp->count("--out") ? out : "");
   if (sh->parsed()) {
     try {
-      return shear(material(law, coeffs, reg, nu_max, gmin), I, p, box, levels, modes, dts,
+      return shear(material(law, coeffs, reg, nu_max, gmin), I, p, box, levels, modes, dts, outers,
                    sh->count("--out") ? out : "");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "stability: error: %s\n", e.what());

@@ -8,7 +8,9 @@
 // one name — the OpenFOAM model's TypeName, its <name>Coeffs dictionary, fits.json's key — its
 // coefficients' names, and its construction from them in that order (`from`); the OpenFOAM
 // models, the coefficient files, `compare` and `compare fit` all derive from these.
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstddef>
 
 namespace rheodrum {
@@ -195,74 +197,162 @@ inline double max_growth_rate(const FrozenState& s, double k, int n = 2001) {
 }
 
 // The same short-wave problem on a uniform collocated finite-volume grid of spacing h, as
-// OpenFOAM discretises it (Gauss linear gradient, linear interpolation, compact Laplacian;
-// semi-discrete, the Rhie–Chow term O(Δt) dropped). The state's unit strain S (S:S = 2) is
-// given in the grid's axes: simple shear u = γ̇ y e_x has S_xx = 0, S_xy = 1. Each derivative has
-// its stencil's symbol: the compact Laplacian −|k̃|², k̃_j = (2/h) sin(k_j h/2); the cell gradient,
-// the divergence of interpolated values and the pressure force i k̂_j, k̂_j = sin(k_j h)/h.
-// Continuity is k̂·δu = 0, so δu = û t (t ⊥ k̂). The stress δτ − 2η δD = S σ, σ = a δp + b S:δD,
-// reaches the momentum through faces: on a face normal to e_j, force S e_j σ_j differenced
-// across the cell (symbol i o_j), σ_j made of derivatives q⁽ʲ⁾ there. With G = Σ_j o_j S e_j
-// (q⁽ʲ⁾·S·t), H = S k̂, K = |k̂|, n = k̂/K:
-//   ρλ = −η |k̃|² − b [t·G + a (t·H)(n·G) / (K − a n·H)].
+// OpenFOAM discretises it (Gauss linear gradient, linear interpolation, compact Laplacian). The
+// state's unit strain S (S:S = 2) is given in the grid's axes: simple shear u = γ̇ y e_x has
+// S_xx = 0, S_xy = 1. Each derivative has its stencil's symbol: the compact Laplacian −|k̃|²,
+// k̃_j = (2/h) sin(k_j h/2); the cell gradient, the divergence of interpolated values and the
+// pressure force i k̂_j, k̂_j = sin(k_j h)/h = k̃_j cos(k_j h/2). The stress δτ − 2η δD = S σ,
+// σ = a δp + b S:δD, reaches the momentum through faces: on a face normal to e_j, force S e_j σ_j
+// differenced across the cell (symbol i o_j), σ_j made of derivatives q⁽ʲ⁾ there, so that the
+// force is −b W δu + i a S k̂ δp with W = Σ_j o_j S e_j (q⁽ʲ⁾)ᵀ S.
 // - cell: the viscosity from the cell strain rate and interpolated (OpenFOAM's laminar stress):
-//   q⁽ʲ⁾ = k̂, o_j = k̂_j, so λ is the continuous formula at k̂ with the Laplacian at k̃: the
-//   growing part −b(...) loses cos²(k h/2) against η|k̃|², and growth, a few per cent of the two
-//   (N ≈ −0.026), needs some 20 cells per wavelength.
+//   q⁽ʲ⁾ = k̂, o_j = k̂_j: the continuous law at k̂ beside the Laplacian at k̃, so the growing
+//   part −b(...) loses cos²(k h/2) against η|k̃|²; growth, a few per cent of the two (min N ≈
+//   −0.026 at I = 0.005), needs some 20 cells per wavelength.
 // - face: the viscosity from each face's strain rate (the normal derivative compact, the others
 //   interpolated): q⁽ʲ⁾_j = k̃_j, q⁽ʲ⁾_m = k̂_m cos(k_j h/2), o_j = k̃_j.
-// - continuous: every symbol k (the formula above, `growth_rate`, in any frame).
+// - continuous: every symbol k.
 enum class ViscosityStencil { continuous, cell, face };
 
-inline double collocated_growth_rate(const FrozenState& s, double Sxx, double Sxy, double kx, double ky, double h,
-                                     ViscosityStencil stencil) {
+struct GridWave {
+  double kt[2], kh[2], c[2];  // k̃, k̂ and cos(k h/2) per axis
+  double laplacian;           // |k̃|²
+  double W[2][2];             // the stress's force per unit of δu, less the factor −b
+  double H[2];                // S k̂: its force per unit of i a δp
+};
+
+inline GridWave grid_wave(double Sxx, double Sxy, double kx, double ky, double h, ViscosityStencil stencil) {
+  GridWave g;
   const double k[2] = {kx, ky};
-  double kt[2], kh[2], c[2];
+  const bool exact = stencil == ViscosityStencil::continuous;
   for (int j = 0; j < 2; ++j) {
-    const bool exact = stencil == ViscosityStencil::continuous;
-    kt[j] = exact ? k[j] : 2.0 / h * std::sin(0.5 * k[j] * h);
-    c[j] = exact ? 1.0 : std::cos(0.5 * k[j] * h);
-    kh[j] = kt[j] * c[j];
+    g.kt[j] = exact ? k[j] : 2.0 / h * std::sin(0.5 * k[j] * h);
+    g.c[j] = exact ? 1.0 : std::cos(0.5 * k[j] * h);
+    g.kh[j] = g.kt[j] * g.c[j];
   }
+  g.laplacian = g.kt[0] * g.kt[0] + g.kt[1] * g.kt[1];
   const double S[2][2] = {{Sxx, Sxy}, {Sxy, -Sxx}};
-  const double lap = kt[0] * kt[0] + kt[1] * kt[1];
-  const double K = std::sqrt(kh[0] * kh[0] + kh[1] * kh[1]);
-  if (K == 0.0) return -s.eta * lap / s.rho;  // a wave the cell gradient cannot see: Newtonian
-  const double n[2] = {kh[0] / K, kh[1] / K}, t[2] = {-n[1], n[0]};
-  const double St[2] = {S[0][0] * t[0] + S[0][1] * t[1], S[1][0] * t[0] + S[1][1] * t[1]};
-  double G[2] = {0.0, 0.0};
+  for (int r = 0; r < 2; ++r) {
+    g.H[r] = S[r][0] * g.kh[0] + S[r][1] * g.kh[1];
+    g.W[r][0] = g.W[r][1] = 0.0;
+  }
   for (int j = 0; j < 2; ++j) {
     double q[2], o;
     if (stencil == ViscosityStencil::face) {
-      for (int m = 0; m < 2; ++m) q[m] = m == j ? kt[m] : kh[m] * c[j];
-      o = kt[j];
+      for (int m = 0; m < 2; ++m) q[m] = m == j ? g.kt[m] : g.kh[m] * g.c[j];
+      o = g.kt[j];
     } else {
-      q[0] = kh[0], q[1] = kh[1];
-      o = kh[j];
+      q[0] = g.kh[0], q[1] = g.kh[1];
+      o = g.kh[j];
     }
-    const double qSt = q[0] * St[0] + q[1] * St[1];
-    G[0] += o * S[0][j] * qSt;
-    G[1] += o * S[1][j] * qSt;
+    const double qS[2] = {q[0] * S[0][0] + q[1] * S[1][0], q[0] * S[0][1] + q[1] * S[1][1]};
+    for (int r = 0; r < 2; ++r)
+      for (int col = 0; col < 2; ++col) g.W[r][col] += o * S[r][j] * qS[col];
   }
-  const double H[2] = {S[0][0] * kh[0] + S[0][1] * kh[1], S[1][0] * kh[0] + S[1][1] * kh[1]};
-  const double tG = t[0] * G[0] + t[1] * G[1], nG = n[0] * G[0] + n[1] * G[1];
-  const double tH = t[0] * H[0] + t[1] * H[1], nH = n[0] * H[0] + n[1] * H[1];
-  return -(s.eta * lap + s.b * (tG + s.a * tH * nG / (K - s.a * nH))) / s.rho;
+  return g;
 }
 
-// What implicit Euler makes of a mode of semi-discrete rate λ whose isotropic viscous part is
-// −η|k̃|²/ρ (SPEC §6b): with τ = η|k̃|²Δt/ρ and N = −ρλ/(η|k̃|²), the per-step amplification
-//   the viscosity of the step's start (one outer corrector): g = (1 + τ(1 − N)) / (1 + τ),
-//   the viscosity converged within the step:                 g = 1 / (1 + τ N),
-// returned as rates ln|g|/Δt (the pressure's own lag, a factor a n·S·n per step, left out).
-struct StepRates {
-  double lagged, implicit;
+// The semi-discrete rate, continuity k̂·δu = 0 (δu = û t, t ⊥ k̂; the Rhie–Chow term, O(Δt) or
+// O(h²/η), dropped). With K = |k̂|, n = k̂/K, G = W t:
+//   ρλ = −η |k̃|² − b [t·G + a (t·H)(n·G) / (K − a n·H)].
+inline double collocated_growth_rate(const FrozenState& s, double Sxx, double Sxy, double kx, double ky, double h,
+                                     ViscosityStencil stencil) {
+  const GridWave g = grid_wave(Sxx, Sxy, kx, ky, h, stencil);
+  const double K = std::sqrt(g.kh[0] * g.kh[0] + g.kh[1] * g.kh[1]);
+  if (K == 0.0) return -s.eta * g.laplacian / s.rho;  // a wave the cell gradient cannot see: Newtonian
+  const double n[2] = {g.kh[0] / K, g.kh[1] / K}, t[2] = {-n[1], n[0]};
+  const double G[2] = {g.W[0][0] * t[0] + g.W[0][1] * t[1], g.W[1][0] * t[0] + g.W[1][1] * t[1]};
+  const double tG = t[0] * G[0] + t[1] * G[1], nG = n[0] * G[0] + n[1] * G[1];
+  const double tH = t[0] * g.H[0] + t[1] * g.H[1], nH = n[0] * g.H[0] + n[1] * g.H[1];
+  return -(s.eta * g.laplacian + s.b * (tG + s.a * tH * nG / (K - s.a * nH))) / s.rho;
+}
+
+// The same wave through granularInterFoam's time step (SPEC §6b), fully discrete: implicit Euler
+// with the isotropic viscous term implicit; the viscosity's perturbation (σ) and the explicit
+// transpose part of the stress, −(η/3) k̂ (k̂·δu), from the latest iterate — the step's start
+// for one outer corrector, re-evaluated by each further one; the pressure converged (PISO),
+// continuity on the fluxes with the Rhie–Chow term 1/A (A = ρ/Δt + 4η/h², the momentum
+// matrix's diagonal): i k̂·δu + (|k̃|² − |k̂|²) δp / A = 0 (granularInterFoam with ddtCorr no).
+// Returns ln|g|/Δt for the step's largest amplification g (of the state δu, δp).
+struct TimeStepping {
+  double dt;
+  int outer_correctors;
 };
-inline StepRates euler_step_rates(double rate, double eta, double laplacian, double rho, double dt) {
-  const double tau = eta * laplacian * dt / rho, N = -rate * rho / (eta * laplacian);
-  StepRates r = {std::log(std::abs((1.0 + tau * (1.0 - N)) / (1.0 + tau))) / dt,
-                 std::log(std::abs(1.0 / (1.0 + tau * N))) / dt};
-  return r;
+
+namespace detail {
+typedef std::complex<double> cplx;
+// x = A⁻¹ b for a 3 × 3 system (Gaussian elimination, partial pivoting).
+inline void solve3(cplx A[3][3], cplx b[3], cplx x[3]) {
+  for (int c = 0; c < 3; ++c) {
+    int piv = c;
+    for (int r = c + 1; r < 3; ++r)
+      if (std::abs(A[r][c]) > std::abs(A[piv][c])) piv = r;
+    for (int k = 0; k < 3; ++k) std::swap(A[c][k], A[piv][k]);
+    std::swap(b[c], b[piv]);
+    for (int r = c + 1; r < 3; ++r) {
+      const cplx f = A[r][c] / A[c][c];
+      for (int k = c; k < 3; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = 2; r >= 0; --r) {
+    cplx v = b[r];
+    for (int k = r + 1; k < 3; ++k) v -= A[r][k] * x[k];
+    x[r] = v / A[r][r];
+  }
+}
+// The eigenvalue of largest modulus of a 3 × 3 matrix (its characteristic cubic by Durand–Kerner).
+inline double largest_eigenvalue_modulus(const cplx M[3][3]) {
+  const cplx tr = M[0][0] + M[1][1] + M[2][2];
+  const cplx minors = M[0][0] * M[1][1] - M[0][1] * M[1][0] + M[0][0] * M[2][2] - M[0][2] * M[2][0] +
+                      M[1][1] * M[2][2] - M[1][2] * M[2][1];
+  const cplx det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                   M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                   M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  const double scale = 1.0 + std::abs(tr) + std::sqrt(std::abs(minors)) + std::cbrt(std::abs(det));
+  cplx z[3] = {cplx(0.4, 0.9) * scale, cplx(0.4, 0.9) * cplx(0.4, 0.9) * scale,
+               cplx(0.4, 0.9) * cplx(0.4, 0.9) * cplx(0.4, 0.9) * scale};
+  for (int it = 0; it < 500; ++it) {
+    for (int i = 0; i < 3; ++i) {
+      const cplx f = ((z[i] - tr) * z[i] + minors) * z[i] - det;
+      cplx d = 1.0;
+      for (int j = 0; j < 3; ++j)
+        if (j != i) d *= z[i] - z[j];
+      z[i] -= f / d;
+    }
+  }
+  return std::max(std::abs(z[0]), std::max(std::abs(z[1]), std::abs(z[2])));
+}
+}  // namespace detail
+
+inline double collocated_step_rate(const FrozenState& s, double Sxx, double Sxy, double kx, double ky, double h,
+                                   ViscosityStencil stencil, const TimeStepping& ts) {
+  using detail::cplx;
+  const GridWave g = grid_wave(Sxx, Sxy, kx, ky, h, stencil);
+  const cplx I(0.0, 1.0);
+  const double dt = ts.dt, rho = s.rho, eta = s.eta;
+  const double A = rho / dt + 4.0 * eta / (h * h);
+  const double khat2 = g.kh[0] * g.kh[0] + g.kh[1] * g.kh[1];
+  cplx M[3][3];
+  for (int col = 0; col < 3; ++col) {
+    cplx start[3] = {0.0, 0.0, 0.0};
+    start[col] = 1.0;
+    cplx x[3] = {start[0], start[1], start[2]};
+    for (int k = 0; k < std::max(1, ts.outer_correctors); ++k) {
+      const cplx div = g.kh[0] * x[0] + g.kh[1] * x[1];
+      cplx rhs[3];
+      for (int r = 0; r < 2; ++r)
+        rhs[r] = rho / dt * start[r] - s.b * (g.W[r][0] * x[0] + g.W[r][1] * x[1]) + I * s.a * g.H[r] * x[2] -
+                 eta / 3.0 * g.kh[r] * div;
+      rhs[2] = 0.0;
+      cplx S[3][3] = {{rho / dt + eta * g.laplacian, 0.0, I * g.kh[0]},
+                      {0.0, rho / dt + eta * g.laplacian, I * g.kh[1]},
+                      {I * g.kh[0], I * g.kh[1], (g.laplacian - khat2) / A}};
+      detail::solve3(S, rhs, x);
+    }
+    for (int r = 0; r < 3; ++r) M[r][col] = x[r];
+  }
+  return std::log(detail::largest_eigenvalue_modulus(M)) / dt;
 }
 
 // The Jop law with a μ_∞ I term at large I (Barker & Gray 2017, above I₁ᴺ):

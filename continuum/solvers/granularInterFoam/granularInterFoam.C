@@ -18,7 +18,13 @@ Description
     Entry in system/fvSolution, PIMPLE dictionary:
     \verbatim
         consistent  yes;    // no: interFoam's correction
+        ddtCorr     yes;    // no: drop the flux's time-derivative (Rhie-Chow) correction
     \endverbatim
+    The ddtCorr term keeps a face flux's departure from the interpolated velocity from one step
+    to the next (its coupling coefficient depends on the local flux); without it that departure
+    is O(dt) and the grid's continuity is that of the interpolated cell velocities, as the
+    semi-discrete growth rates of muI::collocated_growth_rate assume
+    (continuum/verification/shear-growth).
 
     Copyright (C) 2011-2017 OpenFOAM Foundation (interFoam), GPL v3 or later.
 \*---------------------------------------------------------------------------*/
@@ -76,6 +82,7 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readDyMControls.H"
+        const bool ddtCorr = pimple.dict().lookupOrDefault<bool>("ddtCorr", true);
 
         if (LTS)
         {

@@ -24,7 +24,10 @@
     (
         "phiHbyA",
         fvc::flux(HbyA)
-      + MRF.zeroFilter(fvc::interpolate(rho*rAU())*fvc::ddtCorr(U, phi, Uf))
+      + MRF.zeroFilter
+        (
+            (ddtCorr ? 1.0 : 0.0)*fvc::interpolate(rho*rAU())*fvc::ddtCorr(U, phi, Uf)
+        )
     );
     MRF.makeRelative(phiHbyA);
 

@@ -4,6 +4,9 @@
 
 #include "muIViscosity.H"
 #include "MuILaws.hpp"
+#include "fvcGrad.H"
+#include "fvcSnGrad.H"
+#include "surfaceInterpolate.H"
 
 
 namespace Foam
@@ -27,6 +30,13 @@ Foam::viscosityModels::muIViscosity::pressureTypeNames
 ({
     { pressureType::total, "total" },
     { pressureType::granular, "granular" },
+});
+
+const Foam::Enum<Foam::viscosityModels::muIViscosity::stencilType>
+Foam::viscosityModels::muIViscosity::stencilTypeNames
+({
+    { stencilType::cell, "cell" },
+    { stencilType::face, "face" },
 });
 
 const Foam::Enum<Foam::viscosityModels::muIViscosity::interfaceType>
@@ -65,6 +75,23 @@ void Foam::viscosityModels::muIViscosity::readCommon(const dictionary& dict)
         dimensionedScalar("gammaDotMin", dimless/dimTime, dict.lookupOrDefault<scalar>("gammaDotMin", 0));
 
     IMin_ = dict.lookupOrDefault<scalar>("IMin", 1e-6);
+    stencil_ = stencilTypeNames.getOrDefault("viscosityStencil", dict, stencilType::cell);
+    if (stencil_ == stencilType::face && !nuf_.valid())
+    {
+        nuf_.reset
+        (
+            new surfaceScalarField
+            (
+                IOobject("nuf." + dict.dictName(), U_.time().timeName(), U_.db()),
+                U_.mesh(),
+                dimensionedScalar(dimViscosity, Zero)
+            )
+        );
+    }
+    else if (stencil_ == stencilType::cell)
+    {
+        nuf_.clear();
+    }
     regularisation_ =
         regularisationTypeNames.getOrDefault("regularisation", dict, regularisationType::viscosityCap);
     if (regularisation_ == regularisationType::minStrainRate && gammaDotMin_.value() <= 0)
@@ -120,6 +147,47 @@ void Foam::viscosityModels::muIViscosity::evaluate
         mu[i] = mui;
         regularised[i] = active ? 1 : 0;
         C[i] = wellposednessOf(Ii);
+    }
+}
+
+
+void Foam::viscosityModels::muIViscosity::evaluateNu
+(
+    const scalarField& gammaDot,
+    const scalarField& p,
+    const scalarField& alpha,
+    scalarField& nu
+) const
+{
+    scalarField I(nu.size()), mu(nu.size()), regularised(nu.size()), C(nu.size());
+    evaluate(gammaDot, p, alpha, nu, I, mu, regularised, C);
+}
+
+
+void Foam::viscosityModels::muIViscosity::calcFaceNu
+(
+    const volScalarField& p,
+    const volScalarField& alpha
+)
+{
+    // The face velocity gradient: interpolated, its normal derivative replaced by the compact one.
+    const fvMesh& mesh = U_.mesh();
+    const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
+    surfaceTensorField gradUf(fvc::interpolate(fvc::grad(U_)));
+    gradUf += nf*(fvc::snGrad(U_) - (nf & gradUf));
+    const surfaceScalarField gammaDotf(sqrt(2.0)*mag(symm(gradUf)));
+    const surfaceScalarField pf(fvc::interpolate(p));
+    const surfaceScalarField alphaf(min(max(fvc::interpolate(alpha), scalar(0)), scalar(1)));
+    surfaceScalarField& nuf = nuf_();
+    evaluateNu(gammaDotf.primitiveField(), pf.primitiveField(), alphaf.primitiveField(), nuf.primitiveFieldRef());
+    forAll(nuf.boundaryField(), patchi)
+    {
+        if (nuf.boundaryField()[patchi].empty()) continue;
+        evaluateNu
+        (
+            gammaDotf.boundaryField()[patchi], pf.boundaryField()[patchi], alphaf.boundaryField()[patchi],
+            nuf.boundaryFieldRef()[patchi]
+        );
     }
 }
 
@@ -215,6 +283,10 @@ void Foam::viscosityModels::muIViscosity::calcNu()
             regularised_.boundaryFieldRef()[patchi], wellposedness_.boundaryFieldRef()[patchi]
         );
     }
+    if (stencil_ == stencilType::face)
+    {
+        calcFaceNu(p, alpha);
+    }
 }
 
 
@@ -251,11 +323,13 @@ Foam::viscosityModels::muIViscosity::muIViscosity
     nuMax_("nuMax", dimViscosity, Zero),
     gammaDotMin_("gammaDotMin", dimless/dimTime, Zero),
     IMin_(1e-6),
+    stencil_(stencilType::cell),
     nu_(writtenField(name, U), U.mesh(), dimensionedScalar(dimViscosity, Zero)),
     I_(writtenField("I", U), U.mesh(), dimensionedScalar(dimless, Zero)),
     mu_(writtenField("muI", U), U.mesh(), dimensionedScalar(dimless, Zero)),
     regularised_(writtenField("muIRegularised", U), U.mesh(), dimensionedScalar(dimless, Zero)),
-    wellposedness_(writtenField("muIWellposedness", U), U.mesh(), dimensionedScalar(dimless, Zero))
+    wellposedness_(writtenField("muIWellposedness", U), U.mesh(), dimensionedScalar(dimless, Zero)),
+    nuf_()
 {
     readCommon(viscosityProperties);
 }

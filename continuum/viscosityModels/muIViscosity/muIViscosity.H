@@ -29,6 +29,7 @@ Usage
         regularisation     | viscosityCap, minStrainRate or none              | no       | viscosityCap
         gammaDotMin        | [1/s], for minStrainRate                         | for minStrainRate | 0
         IMin               | mu is evaluated at max(I, IMin)                  | no       | 1e-6
+        viscosityStencil   | cell: nu from the cell strain rate (the solver interpolates it); face: also nuf.<phase> from each face's strain rate (granularInterFoam's stress then uses it) | no | cell
         \<Law\>Coeffs     | the law's coefficients (muIModels.H)               | yes      |
     \endtable
 
@@ -57,6 +58,14 @@ Usage
     muIRegularised (1 where the regularisation is active) and muIWellposedness, C(I) of
     Barker et al. (2015), negative where the equations are well-posed.
 
+    viscosityStencil face: the viscosity perturbation of a cell-centred viscosity reaches the
+    momentum through the cell gradient and an interpolation, whose symbol sin(k h)/h falls short
+    of the compact Laplacian's 2 sin(k h/2)/h; where the law is ill-posed its growth, a few per
+    cent of the two, is then lost for waves shorter than some 20 cells
+    (continuum/verification/shear-growth, docs/stability.md). At faces the strain rate takes the
+    compact normal derivative, snGrad(U), and interpolates the tangential ones; the face
+    viscosity is registered as nuf.<phase> (not written).
+
 SourceFiles
     muIViscosity.C
 \*---------------------------------------------------------------------------*/
@@ -67,6 +76,7 @@ SourceFiles
 #include "viscosityModel.H"
 #include "dimensionedScalar.H"
 #include "volFields.H"
+#include "surfaceFields.H"
 #include "Enum.H"
 
 namespace Foam
@@ -83,10 +93,12 @@ public:
     enum class regularisationType { viscosityCap, minStrainRate, none };
     enum class pressureType { total, granular };
     enum class interfaceType { mixture, granular };
+    enum class stencilType { cell, face };
 
     static const Enum<regularisationType> regularisationTypeNames;
     static const Enum<pressureType> pressureTypeNames;
     static const Enum<interfaceType> interfaceTypeNames;
+    static const Enum<stencilType> stencilTypeNames;
 
 protected:
 
@@ -106,12 +118,16 @@ protected:
         dimensionedScalar nuMax_;
         dimensionedScalar gammaDotMin_;
         scalar IMin_;
+        stencilType stencil_;
 
         volScalarField nu_;
         volScalarField I_;
         volScalarField mu_;
         volScalarField regularised_;
         volScalarField wellposedness_;
+
+        //- The viscosity from the face strain rates, for viscosityStencil face
+        autoPtr<surfaceScalarField> nuf_;
 
     // Protected Member Functions
 
@@ -131,11 +147,23 @@ protected:
         //- Evaluate nu and the written fields from the velocity and the pressure
         virtual void calcNu();
 
+        //- nuf from the face strain rates, for viscosityStencil face
+        void calcFaceNu(const volScalarField& p, const volScalarField& alpha);
+
 private:
 
     // Private Member Functions
 
         void readCommon(const dictionary& dict);
+
+        //- nu on a set of values, its diagnostics into scratch
+        void evaluateNu
+        (
+            const scalarField& gammaDot,
+            const scalarField& p,
+            const scalarField& alpha,
+            scalarField& nu
+        ) const;
 
         //- Evaluate nu, I, mu, the regularisation flag and C on a set of values
         void evaluate

@@ -45,6 +45,12 @@ void Foam::viscosityModels::nonlocalFluidity::readCoeffs()
             << "needs muS > 0, mu2 > muS, I0 > 0 and A >= 0; got muS " << law_.mu_s << ", mu2 " << law_.mu2
             << ", I0 " << law_.I0 << ", A " << law_.A << exit(FatalIOError);
     }
+    if (stencil_ == stencilType::face)
+    {
+        FatalIOErrorInFunction(viscosityProperties_)
+            << "viscosityStencil face is not available for nonlocalFluidity (its viscosity is the"
+            << " fluidity's, at cells): use cell" << exit(FatalIOError);
+    }
     form_ = formTypeNames.getOrDefault("fluidityForm", viscosityProperties_, formType::dynamic);
     localLaw_ = localLawTypeNames.getOrDefault("localLaw", viscosityProperties_, localLawType::linear);
     if (localLaw_ == localLawType::Jop && form_ == formType::steady)
