@@ -65,7 +65,8 @@ gtest_discover_tests(muI_tests DISCOVERY_TIMEOUT 60)
 # The OpenFOAM side (needs scripts/openfoam-toolchain and continuum/Allwmake, which ./Alltest runs):
 # the rebuilt solvers keep air at rest on the O-grid, mu(I) reaches the Bagnold profile on an
 # incline, a Newtonian drum spins up to solid-body rotation, and granularInterFoam keeps a bed far
-# more viscous than rho dx^2/dt smooth at the Courant time step where interFoam's form does not.
+# more viscous than rho dx^2/dt smooth at the Courant time step where interFoam's form does not,
+# and a wave grows at the rate of the discrete linear theory where mu(I) is ill-posed.
 option(RHEODRUM_OPENFOAM_TESTS "Run the OpenFOAM verification cases" ON)
 if(RHEODRUM_OPENFOAM_TESTS)
   foreach(case air-at-rest inclined-plane spin-up viscous-bed)
@@ -76,6 +77,10 @@ if(RHEODRUM_OPENFOAM_TESTS)
   add_test(NAME continuum.nonlocal-fluidity
            COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/nonlocal-fluidity/Allrun $<TARGET_FILE:nonlocal-reference>)
   set_tests_properties(continuum.nonlocal-fluidity PROPERTIES TIMEOUT 900)
+  # Growth where mu(I) is ill-posed, measured in granularInterFoam against the discrete theory.
+  add_test(NAME continuum.shear-growth
+           COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/shear-growth/Allrun $<TARGET_FILE:stability>)
+  set_tests_properties(continuum.shear-growth PROPERTIES TIMEOUT 600)
   # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
   add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
   set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)

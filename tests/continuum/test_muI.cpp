@@ -95,3 +95,40 @@ TEST(MuI, CollocatedGrowthRateStencils) {
   EXPECT_GT(cont, 1000.0);
   EXPECT_NEAR(face / cont, 1.0, 0.2);
 }
+
+// The fully discrete step: for a Newtonian state (a = b = 0, no transpose part for a wave the
+// grid's divergence sees as divergence-free) implicit Euler's exact amplification 1/(1 + τ),
+// τ = η|k̃|²Δt/ρ; as Δt → 0 the semi-discrete rate (the Rhie–Chow term 1/A → Δt/ρ vanishes);
+// the growing wave keeps the semi-discrete rate within 10 % at a step of a twentieth of its
+// viscous time ρ/(η|k̃|²) (λΔt ≈ 0.001: the Rhie–Chow term, of relative size τ, is what needs
+// it), not at λΔt = 0.05; and with one corrector at a step 100× longer than 1/λ the lagged
+// viscosity grows by only about −N per step.
+TEST(MuI, CollocatedStepRate) {
+  const double L = 32 * 0.003, w = 2 * 3.14159265358979323846 / L, h = L / 32;
+  const FrozenState newtonian = {1500.0, 300.0, 0.0, 0.0};
+  for (double dt : {1e-6, 1e-4}) {
+    const TimeStepping one = {dt, 1};
+    const GridWave g = grid_wave(0, 1, 8 * w, w, h, ViscosityStencil::cell);
+    const double tau = newtonian.eta * g.laplacian * dt / newtonian.rho;
+    // the Rhie–Chow term makes the velocity slightly compressible: bounded by the exact decay
+    EXPECT_NEAR(collocated_step_rate(newtonian, 0, 1, 8 * w, w, h, ViscosityStencil::cell, one),
+                -std::log(1 + tau) / dt, 0.02 * std::log(1 + tau) / dt);
+  }
+  const FrozenState s = frozen_state(JopLaw::literature(), 0.005, 1000.0, 1500.0, 2500.0, 0.003);
+  for (ViscosityStencil st : {ViscosityStencil::cell, ViscosityStencil::face}) {
+    const double semi = collocated_growth_rate(s, 0, 1, 8 * w, w, h, st);
+    const TimeStepping tiny = {1e-10, 1};
+    EXPECT_NEAR(collocated_step_rate(s, 0, 1, 8 * w, w, h, st, tiny), semi, 1e-3 * std::abs(semi));
+  }
+  const double semi = collocated_growth_rate(s, 0, 1, 8 * w, w, L / 64, ViscosityStencil::face);
+  ASSERT_GT(semi, 1000.0);
+  const GridWave g = grid_wave(0, 1, 8 * w, w, L / 64, ViscosityStencil::face);
+  const TimeStepping resolving = {0.05 * s.rho / (s.eta * g.laplacian), 1};
+  EXPECT_NEAR(collocated_step_rate(s, 0, 1, 8 * w, w, L / 64, ViscosityStencil::face, resolving), semi, 0.1 * semi);
+  const TimeStepping short_of_it = {0.05 / semi, 8};
+  EXPECT_LT(collocated_step_rate(s, 0, 1, 8 * w, w, L / 64, ViscosityStencil::face, short_of_it), 0.9 * semi);
+  const TimeStepping lagged = {100.0 / semi, 1};
+  const double slow = collocated_step_rate(s, 0, 1, 8 * w, w, L / 64, ViscosityStencil::face, lagged);
+  EXPECT_GT(slow, 0.0);
+  EXPECT_LT(slow * lagged.dt, 0.05);  // ln(1 − N) with N ≈ −0.02: a rate set by Δt, not by k²
+}
