@@ -4,6 +4,7 @@
 //   stability dispersion --coefficients FILE --I 0.001 [--p 1000] [--A 0.48] [-o table.tsv]
 //   stability shear --law JopMuI --coefficients FILE --I 0.005 [--p 1000] [--box 32] [--levels 16,32,64]
 //       [--modes 8:1,1:10] [--dt 1e-5,1e-4] [--outer 1,8] [-o shear.json]
+//   stability cells TABLE --law JopMuI --coefficients FILE [--stencil face] [--box-cells 32] [--dt DT] -o OUT.tsv
 // For a frozen uniform state (a law at I and p, with a regularisation) on a periodic box of side
 // --box bead diameters, the largest growth rate at each grid level: bounded where the state is
 // well-posed (C < 0), growing as the square of the largest resolved wavenumber where it is not.
@@ -108,6 +109,56 @@ struct ShearWave {
   int m, n;
 };
 
+// The fastest wave of a periodic N × N box of side L in simple shear (k and −k are one wave: m ≥ 0),
+// for one stencil; its semi-discrete rate in *rate.
+ShearWave fastest_lattice_wave(const muI::FrozenState& s, int N, double L, muI::ViscosityStencil stencil, double* rate) {
+  const double two_pi = 2.0 * 3.14159265358979323846, h = L / N;
+  double best = -1e300;
+  ShearWave arg = {0, 1};
+  for (int mx = 0; mx <= N / 2; ++mx)
+    for (int my = -N / 2 + 1; my <= N / 2; ++my) {
+      if (mx == 0 && my <= 0) continue;
+      const double r = muI::collocated_growth_rate(s, 0.0, 1.0, two_pi * mx / L, two_pi * my / L, h, stencil);
+      if (r > best) best = r, arg = ShearWave{mx, my};
+    }
+  *rate = best;
+  return arg;
+}
+
+// `stability cells`: for each row (I, p [Pa], h [m]) of a table, the fastest wave of a periodic
+// box of N cells of size h in simple shear, semi-discrete and through a time step dt (the
+// predicted cell-scale growth of a continuum drum's cells; continuum/studies/growth-study).
+int cells(const GranularMaterial& m, const std::string& in, int N, muI::ViscosityStencil stencil, double dt, int outer,
+          const std::string& out) {
+  std::ifstream f(in);
+  if (!f) throw std::runtime_error(in + ": cannot read");
+  std::string table = "I\tp\th\tC\tsemi_discrete\tstep\tm\tn\n", line;
+  std::size_t row = 0;
+  while (std::getline(f, line)) {
+    ++row;
+    if (line.empty() || line[0] == '#') continue;
+    double I = 0, p = 0, h = 0;
+    if (std::sscanf(line.c_str(), "%lf %lf %lf", &I, &p, &h) != 3 || !(I > 0 && p > 0 && h > 0))
+      throw std::runtime_error(in + ":" + std::to_string(row) + ": expected three positive numbers I p h, got '" + line + "'");
+    const muI::FrozenState s = frozen(m, I, p);
+    double semi = 0;
+    const ShearWave w = fastest_lattice_wave(s, N, N * h, stencil, &semi);
+    const double two_pi = 2.0 * 3.14159265358979323846, L = N * h;
+    const muI::TimeStepping ts = {dt, outer};
+    const double step = dt > 0 ? muI::collocated_step_rate(s, 0, 1, two_pi * w.m / L, two_pi * w.n / L, h, stencil, ts) : semi;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%.9g\t%.9g\t%.9g\t%.6g\t%.9g\t%.9g\t%d\t%d\n", I, p, h, m.law.wellposedness(I), semi,
+                  step, w.m, w.n);
+    table += buf;
+  }
+  std::ofstream o(out + ".tmp");
+  o << table;
+  if (!o.flush()) throw std::runtime_error(out + ": cannot write");
+  o.close();
+  commit_file(out + ".tmp", out);
+  return 0;
+}
+
 std::string shear_json_wave(const muI::FrozenState& s, const ShearWave& w, double L, int N,
                             const std::vector<double>& dts, const std::vector<int>& outers) {
   const double two_pi = 2.0 * 3.14159265358979323846, h = L / N, kx = two_pi * w.m / L, ky = two_pi * w.n / L;
@@ -159,19 +210,11 @@ int shear(const GranularMaterial& m, double I, double p, double box, const std::
   for (std::size_t li = 0; li < levels.size(); ++li) {
     const int N = levels[li];
     const double h = L / N;
-    // The fastest lattice wave of each stencil (k and −k are one wave: m ≥ 0).
-    double best[3] = {-1e300, -1e300, -1e300};
-    ShearWave arg[3] = {};
+    double best[3];
+    ShearWave arg[3];
     const muI::ViscosityStencil sts[3] = {muI::ViscosityStencil::continuous, muI::ViscosityStencil::cell,
                                           muI::ViscosityStencil::face};
-    for (int mx = 0; mx <= N / 2; ++mx)
-      for (int my = -N / 2 + 1; my <= N / 2; ++my) {
-        if (mx == 0 && my <= 0) continue;
-        for (int k = 0; k < 3; ++k) {
-          const double r = muI::collocated_growth_rate(s, 0.0, 1.0, two_pi * mx / L, two_pi * my / L, h, sts[k]);
-          if (r > best[k]) best[k] = r, arg[k] = ShearWave{mx, my};
-        }
-      }
+    for (int k = 0; k < 3; ++k) arg[k] = fastest_lattice_wave(s, N, L, sts[k], &best[k]);
     std::printf("N = %d: fastest wave, continuous %+.5g 1/s at (%d, %d); cell viscosity %+.5g at (%d, %d); face "
                 "viscosity %+.5g at (%d, %d)\n", N, best[0], arg[0].m, arg[0].n, best[1], arg[1].m, arg[1].n, best[2],
                 arg[2].m, arg[2].n);
@@ -250,6 +293,24 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   sh->add_option("--outer", outers, "Outer correctors per step (with --dt)")->delimiter(',')->check(CLI::Range(1, 100));
   sh->add_option("-o,--out", out, "JSON");
+  std::string cells_in, stencil_name = "face";
+  int box_cells = 32, cells_outer = 1;
+  double cells_dt = 0;
+  CLI::App* ce = app.add_subcommand("cells", "Per row (I, p, h) of a table: the fastest cell-scale wave's rate on "
+                                             "OpenFOAM's grid (semi-discrete and through a step)");
+  ce->add_option("table", cells_in, "Rows 'I p h' (whitespace-separated; # comments)")->required()->check(CLI::ExistingFile);
+  ce->add_option("--law", law, "JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI")->capture_default_str();
+  ce->add_option("--coefficients", coeffs, "OpenFOAM coefficient file (muIFits, muILiterature)")->required()
+      ->check(CLI::ExistingFile);
+  ce->add_option("--regularisation", reg, "none, viscosityCap (--nuMax) or minStrainRate (--gammaDotMin)")
+      ->check(CLI::IsMember({"none", "viscosityCap", "minStrainRate"}))->capture_default_str();
+  ce->add_option("--nuMax", nu_max, "[m2/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  ce->add_option("--gammaDotMin", gmin, "[1/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  ce->add_option("--stencil", stencil_name, "cell or face")->check(CLI::IsMember({"cell", "face"}))->capture_default_str();
+  ce->add_option("--box-cells", box_cells, "Cells N of the periodic box of waves")->check(CLI::Range(4, 256))->capture_default_str();
+  ce->add_option("--dt", cells_dt, "Time step [s] (0: semi-discrete only)")->check(CLI::NonNegativeNumber);
+  ce->add_option("--outer", cells_outer, "Outer correctors per step")->check(CLI::Range(1, 100));
+  ce->add_option("-o,--out", out, "Output table (TSV)")->required();
   CLI::App* st = app.get_subcommand("state");
   double nonlocal_A = -1;
   st->add_option("--nonlocal-A", nonlocal_A,
@@ -263,6 +324,16 @@ int main(int argc, char** argv) {
   mp->add_option("-o,--out", out, "Output HDF5")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (disp->parsed()) return dispersion(coeffs, I, p, A, disp->count("--out") ? out : "");
+  if (ce->parsed()) {
+    try {
+      return cells(material(law, coeffs, reg, nu_max, gmin), cells_in, box_cells,
+                   stencil_name == "face" ? muI::ViscosityStencil::face : muI::ViscosityStencil::cell, cells_dt, cells_outer,
+                   out);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "stability: error: %s\n", e.what());
+      return 1;
+    }
+  }
   if (sh->parsed()) {
     try {
       return shear(material(law, coeffs, reg, nu_max, gmin), I, p, box, levels, modes, dts, outers,

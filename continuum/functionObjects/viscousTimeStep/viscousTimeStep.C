@@ -26,6 +26,8 @@ Foam::functionObjects::viscousTimeStep::viscousTimeStep
 :
     fvMeshFunctionObject(name, runTime, dict),
     nuName_("nu"),
+    illPosed_(false),
+    alphaName_(),
     maxViscousNumber_(0),
     limitedSteps_(0),
     smallestDeltaT_(GREAT),
@@ -41,6 +43,14 @@ bool Foam::functionObjects::viscousTimeStep::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     nuName_ = dict.lookupOrDefault<word>("nu", "nu");
     maxViscousNumber_ = dict.lookupOrDefault<scalar>("maxViscousNumber", 0);
+    const word number = dict.lookupOrDefault<word>("number", "jump");
+    if (number != "jump" && number != "illPosed")
+    {
+        FatalIOErrorInFunction(dict)
+            << "number " << number << " is not jump or illPosed" << exit(FatalIOError);
+    }
+    illPosed_ = number == "illPosed";
+    alphaName_ = dict.lookupOrDefault<word>("alpha", word::null);
     if (maxViscousNumber_ < 0)
     {
         FatalIOErrorInFunction(dict)
@@ -61,10 +71,40 @@ bool Foam::functionObjects::viscousTimeStep::adjustTimeStep()
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
     const surfaceScalarField& delta = mesh_.deltaCoeffs();
-    scalar rate = 0;  // max over faces of |jump of nu| delta^2 [1/s]
-    forAll(own, facei)
+    scalar rate = 0;  // max over faces of |jump of nu| delta^2, or of nu delta^2 where ill-posed [1/s]
+    if (illPosed_)
     {
-        rate = max(rate, mag(nu[own[facei]] - nu[nei[facei]])*sqr(delta[facei]));
+        if
+        (
+            !mesh_.foundObject<volScalarField>("muIWellposedness")
+         || !mesh_.foundObject<volScalarField>("muIRegularised")
+        )
+        {
+            return true;
+        }
+        const volScalarField& C = mesh_.lookupObject<volScalarField>("muIWellposedness");
+        const volScalarField& reg = mesh_.lookupObject<volScalarField>("muIRegularised");
+        // In the phase (alpha >= 0.5) where one is named: the law's C means nothing in the air.
+        const volScalarField* alpha =
+            alphaName_.empty() ? nullptr : mesh_.findObject<volScalarField>(alphaName_);
+        const auto grows = [&](const label c)
+        {
+            return C[c] > 0 && reg[c] < 0.5 && (!alpha || (*alpha)[c] >= 0.5);
+        };
+        forAll(own, facei)
+        {
+            // The growing cell's own viscosity: a rigid neighbour's is no wave's.
+            const scalar d2 = sqr(delta[facei]);
+            if (grows(own[facei])) rate = max(rate, nu[own[facei]]*d2);
+            if (grows(nei[facei])) rate = max(rate, nu[nei[facei]]*d2);
+        }
+    }
+    else
+    {
+        forAll(own, facei)
+        {
+            rate = max(rate, mag(nu[own[facei]] - nu[nei[facei]])*sqr(delta[facei]));
+        }
     }
     reduce(rate, maxOp<scalar>());
     if (rate <= 0)
@@ -95,7 +135,8 @@ bool Foam::functionObjects::viscousTimeStep::execute()
 
 bool Foam::functionObjects::viscousTimeStep::write()
 {
-    Info<< type() << ": largest viscous number dnu dt/dx^2 so far " << largestViscousNumber_;
+    Info<< type() << ": largest viscous number " << (illPosed_ ? "nu dt/dx^2 where ill-posed" : "dnu dt/dx^2")
+        << " so far " << largestViscousNumber_;
     if (maxViscousNumber_ > 0)
     {
         Info<< ", " << limitedSteps_ << " steps limited to " << maxViscousNumber_;
