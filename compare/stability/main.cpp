@@ -67,6 +67,15 @@ GranularMaterial material(const std::string& law, const std::string& file, const
   return m;
 }
 
+// A text file written whole, then renamed into place.
+void write_text_file(const std::string& out, const std::string& text) {
+  std::ofstream f(out + ".tmp");
+  f << text;
+  if (!f.flush()) throw std::runtime_error(out + ": cannot write");
+  f.close();
+  commit_file(out + ".tmp", out);
+}
+
 // The largest growth rate over orientations at each k d in [1e-2, 1e2] of the Jop law (frozen at
 // I, p) and of NGF on its coefficients; a table on stdout, and in `out` if given.
 int dispersion(const std::string& file, double I, double p, double A, const std::string& out) {
@@ -90,13 +99,7 @@ int dispersion(const std::string& file, double I, double p, double A, const std:
                 "(A = %g, xi = %.3g d)\n%s", I, p, jop.law.wellposedness(I),
                 jop.law.wellposedness(I) > 0 ? "ill-posed" : "well-posed", A,
                 ngf.cooperativity_length(ngf.mu(I), 1.0), table.c_str());
-    if (!out.empty()) {
-      std::ofstream f(out + ".tmp");
-      f << table;
-      if (!f.flush()) throw std::runtime_error(out + ": cannot write");
-      f.close();
-      commit_file(out + ".tmp", out);
-    }
+    if (!out.empty()) write_text_file(out, table);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stability: error: %s\n", e.what());
@@ -151,11 +154,7 @@ int cells(const GranularMaterial& m, const std::string& in, int N, muI::Viscosit
                   step, w.m, w.n);
     table += buf;
   }
-  std::ofstream o(out + ".tmp");
-  o << table;
-  if (!o.flush()) throw std::runtime_error(out + ": cannot write");
-  o.close();
-  commit_file(out + ".tmp", out);
+  write_text_file(out, table);
   return 0;
 }
 
@@ -234,13 +233,7 @@ int shear(const GranularMaterial& m, double I, double p, double box, const std::
     json += "]}";
   }
   json += "]}\n";
-  if (!out.empty()) {
-    std::ofstream f(out + ".tmp");
-    f << json;
-    if (!f.flush()) throw std::runtime_error(out + ": cannot write");
-    f.close();
-    commit_file(out + ".tmp", out);
-  }
+  if (!out.empty()) write_text_file(out, json);
   return 0;
 }
 
