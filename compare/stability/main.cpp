@@ -245,8 +245,8 @@ int main(int argc, char** argv) {
   std::string law = "JopMuI", coeffs, reg = "none", dem_h5, run, out = "stability.h5";
   double I = 0.01, p = 1000, nu_max = 0.1, gmin = 1e-3, box = 32;
   std::vector<int> levels = {8, 16, 32};
-  for (CLI::App* c : {app.add_subcommand("state", "One frozen state at increasing resolution"),
-                      app.add_subcommand("map", "The growth exponent of every valid bin of a DEM run")}) {
+  // The granular material of a subcommand: its law, coefficients and regularisation.
+  const auto add_material = [&](CLI::App* c) {
     c->add_option("--law", law, "JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI")->capture_default_str();
     c->add_option("--coefficients", coeffs, "OpenFOAM coefficient file (muIFits, muILiterature)")->required()
         ->check(CLI::ExistingFile);
@@ -254,6 +254,10 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"none", "viscosityCap", "minStrainRate"}))->capture_default_str();
     c->add_option("--nuMax", nu_max, "[m2/s]")->check(CLI::PositiveNumber)->capture_default_str();
     c->add_option("--gammaDotMin", gmin, "[1/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  };
+  for (CLI::App* c : {app.add_subcommand("state", "One frozen state at increasing resolution"),
+                      app.add_subcommand("map", "The growth exponent of every valid bin of a DEM run")}) {
+    add_material(c);
     c->add_option("--box", box, "Periodic box side in bead diameters")->check(CLI::PositiveNumber)->capture_default_str();
     c->add_option("--levels", levels, "Grid sizes N (map: the last two)")->delimiter(',')->check(CLI::Range(4, 256));
   }
@@ -269,13 +273,7 @@ int main(int argc, char** argv) {
   std::vector<double> dts;
   CLI::App* sh = app.add_subcommand("shear", "The state as uniform simple shear on OpenFOAM's collocated grid: "
                                              "rates per wave and stencil (continuum/verification/shear-growth)");
-  sh->add_option("--law", law, "JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI")->capture_default_str();
-  sh->add_option("--coefficients", coeffs, "OpenFOAM coefficient file (muIFits, muILiterature)")->required()
-      ->check(CLI::ExistingFile);
-  sh->add_option("--regularisation", reg, "none, viscosityCap (--nuMax) or minStrainRate (--gammaDotMin)")
-      ->check(CLI::IsMember({"none", "viscosityCap", "minStrainRate"}))->capture_default_str();
-  sh->add_option("--nuMax", nu_max, "[m2/s]")->check(CLI::PositiveNumber)->capture_default_str();
-  sh->add_option("--gammaDotMin", gmin, "[1/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  add_material(sh);
   sh->add_option("--I", I, "Inertial number")->check(CLI::PositiveNumber)->capture_default_str();
   sh->add_option("--p", p, "Pressure [Pa]")->check(CLI::PositiveNumber)->capture_default_str();
   sh->add_option("--box", box, "Periodic box side in bead diameters")->check(CLI::PositiveNumber)->capture_default_str();
@@ -292,13 +290,7 @@ int main(int argc, char** argv) {
   CLI::App* ce = app.add_subcommand("cells", "Per row (I, p, h) of a table: the fastest cell-scale wave's rate on "
                                              "OpenFOAM's grid (semi-discrete and through a step)");
   ce->add_option("table", cells_in, "Rows 'I p h' (whitespace-separated; # comments)")->required()->check(CLI::ExistingFile);
-  ce->add_option("--law", law, "JopMuI, daCruzMuI, logLinearMuI or BarkerGrayMuI")->capture_default_str();
-  ce->add_option("--coefficients", coeffs, "OpenFOAM coefficient file (muIFits, muILiterature)")->required()
-      ->check(CLI::ExistingFile);
-  ce->add_option("--regularisation", reg, "none, viscosityCap (--nuMax) or minStrainRate (--gammaDotMin)")
-      ->check(CLI::IsMember({"none", "viscosityCap", "minStrainRate"}))->capture_default_str();
-  ce->add_option("--nuMax", nu_max, "[m2/s]")->check(CLI::PositiveNumber)->capture_default_str();
-  ce->add_option("--gammaDotMin", gmin, "[1/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  add_material(ce);
   ce->add_option("--stencil", stencil_name, "cell or face")->check(CLI::IsMember({"cell", "face"}))->capture_default_str();
   ce->add_option("--box-cells", box_cells, "Cells N of the periodic box of waves")->check(CLI::Range(4, 256))->capture_default_str();
   ce->add_option("--dt", cells_dt, "Time step [s] (0: semi-discrete only)")->check(CLI::NonNegativeNumber);

@@ -166,6 +166,7 @@ void Foam::viscosityModels::muIViscosity::evaluateNu
 
 void Foam::viscosityModels::muIViscosity::calcFaceNu
 (
+    const volTensorField& gradU,
     const volScalarField& p,
     const volScalarField& alpha
 )
@@ -173,7 +174,7 @@ void Foam::viscosityModels::muIViscosity::calcFaceNu
     // The face velocity gradient: interpolated, its normal derivative replaced by the compact one.
     const fvMesh& mesh = U_.mesh();
     const surfaceVectorField nf(mesh.Sf()/mesh.magSf());
-    surfaceTensorField gradUf(fvc::interpolate(fvc::grad(U_)));
+    surfaceTensorField gradUf(fvc::interpolate(gradU));
     gradUf += nf*(fvc::snGrad(U_) - (nf & gradUf));
     const surfaceScalarField gammaDotf(sqrt(2.0)*mag(symm(gradUf)));
     const surfaceScalarField pf(fvc::interpolate(p));
@@ -262,7 +263,9 @@ Foam::tmp<Foam::volScalarField> Foam::viscosityModels::muIViscosity::phaseFracti
 
 void Foam::viscosityModels::muIViscosity::calcNu()
 {
-    const volScalarField gammaDot(strainRate());
+    // strainRate()'s sqrt(2)|D|, from a gradient the face stencil uses too.
+    const volTensorField gradU(fvc::grad(U_));
+    const volScalarField gammaDot(sqrt(2.0)*mag(symm(gradU)));
     const tmp<volScalarField> tp(granularPressure());
     const volScalarField& p = tp();
     const tmp<volScalarField> talpha(phaseFraction());
@@ -285,7 +288,7 @@ void Foam::viscosityModels::muIViscosity::calcNu()
     }
     if (stencil_ == stencilType::face)
     {
-        calcFaceNu(p, alpha);
+        calcFaceNu(gradU, p, alpha);
     }
 }
 

@@ -148,7 +148,7 @@ protected:
         virtual void calcNu();
 
         //- nuf from the face strain rates, for viscosityStencil face
-        void calcFaceNu(const volScalarField& p, const volScalarField& alpha);
+        void calcFaceNu(const volTensorField& gradU, const volScalarField& p, const volScalarField& alpha);
 
 private:
 
