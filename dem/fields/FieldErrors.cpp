@@ -44,13 +44,17 @@ struct FieldErrorEstimator::State {
   std::int64_t per_block = 1;
   std::vector<BinAccumulator> blocks;             // elementary blocks, in time order
   std::vector<std::vector<double>> series;        // per field: snapshots × bins of the per-snapshot values
+  std::vector<double> velocity;                   // snapshots × bins × 2: the in-plane bin velocity
+  std::vector<double> noise_sq, noise_snapshots;  // per bin: Σ over snapshots of the bead noise's square, and how many
 };
 
 FieldErrorEstimator::FieldErrorEstimator(const DrumGeometry& g, const HomogeniserOptions& o, std::int64_t snapshots)
-    : s_(std::make_unique<State>(State{g, o, Bins(o.bin_size * g.bead_diameter, g.drum_radius, g.length_z), 1, {}, {}})) {
+    : s_(std::make_unique<State>(State{g, o, Bins(o.bin_size * g.bead_diameter, g.drum_radius, g.length_z), 1, {}, {}, {}, {}, {}})) {
   s_->per_block = std::max<std::int64_t>(1, (snapshots + static_cast<std::int64_t>(max_elementary_blocks) - 1) /
                                                 static_cast<std::int64_t>(max_elementary_blocks));
   s_->series.resize(fields_with_errors().size());
+  s_->noise_sq.assign(s_->bins.size(), 0.0);
+  s_->noise_snapshots.assign(s_->bins.size(), 0.0);
 }
 
 FieldErrorEstimator::~FieldErrorEstimator() = default;
@@ -63,8 +67,60 @@ void FieldErrorEstimator::add(const SnapshotData& snap) {
     const auto& d = f.at(fields_with_errors()[q]).data;
     s_->series[q].insert(s_->series[q].end(), d.begin(), d.end());
   }
+  const auto& v = f.at("v").data;
+  const auto &sk = f.at("sigma_k").data, &rho = f.at("rho").data, &n = f.at("count").data;
+  for (std::size_t b = 0; b < s_->bins.size(); ++b) {
+    s_->velocity.insert(s_->velocity.end(), {v[3 * b], v[3 * b + 1]});
+    // The snapshot's bead variance about its own bin mean (σ_k tension positive), over n − 1 beads:
+    // the variance of the bin mean of n independent beads.
+    if (n[b] > 1 && rho[b] > 0) {
+      s_->noise_sq[b] += -(sk[9 * b] + sk[9 * b + 4]) / rho[b] / (n[b] - 1);
+      s_->noise_snapshots[b] += 1;
+    }
+  }
   if (s_->blocks.empty() || s_->blocks.back().snapshots() == s_->per_block) s_->blocks.emplace_back(s_->g, s_->o);
   s_->blocks.back().merge(one);
+}
+
+// v_fluct: the rms over snapshots of the in-plane bin velocity's departure from its mean (the
+// bin-scale motion a growing continuum mode would be), its error from the autocorrelation of the
+// squared departure, and v_fluct_noise, what beads moving independently would give: each
+// snapshot's in-plane bead variance about its bin mean over its beads less one, averaged.
+void FieldErrorEstimator::add_velocity_fluctuation(FieldSet& fields, std::size_t snapshots) const {
+  const std::size_t nb = s_->bins.size();
+  const auto& valid = fields.at("valid").data;
+  const auto make = [&](const char* name, const std::string& description) -> Field& {
+    Field& f = fields[name];
+    f.data.assign(nb, NAN), f.components = 1, f.unit = "m/s", f.description = description;
+    return f;
+  };
+  Field& fl = make("v_fluct", "rms over snapshots of the in-plane bin velocity about its mean");
+  Field& fe = make("v_fluct_err", "statistical error of v_fluct (autocorrelation of the squared departure)");
+  Field& fn = make("v_fluct_noise", "v_fluct of beads moving independently: each snapshot's in-plane bead variance over (beads - 1), averaged, square root");
+  for (std::size_t b = 0; b < nb && snapshots >= 2; ++b) {
+    if (valid[b] != 1) continue;
+    double m[2] = {0, 0};
+    bool finite = true;
+    for (std::size_t t = 0; t < snapshots && finite; ++t)
+      for (int c = 0; c < 2; ++c) {
+        const double x = s_->velocity[(t * nb + b) * 2 + static_cast<std::size_t>(c)];
+        finite = finite && std::isfinite(x), m[c] += x / static_cast<double>(snapshots);
+      }
+    if (!finite) continue;
+    std::vector<double> sq(snapshots);
+    double mean_sq = 0;
+    for (std::size_t t = 0; t < snapshots; ++t) {
+      const double* x = &s_->velocity[(t * nb + b) * 2];
+      sq[t] = (x[0] - m[0]) * (x[0] - m[0]) + (x[1] - m[1]) * (x[1] - m[1]);
+      mean_sq += sq[t] / static_cast<double>(snapshots);
+    }
+    double var = 0;
+    for (double x : sq) var += (x - mean_sq) * (x - mean_sq) / static_cast<double>(snapshots - 1);
+    const double err_sq = std::sqrt(var * 2 * integrated_autocorrelation_time(sq) / static_cast<double>(snapshots));
+    fl.data[b] = std::sqrt(mean_sq);
+    fe.data[b] = mean_sq > 0 ? err_sq / (2 * fl.data[b]) : 0.0;
+    if (s_->noise_snapshots[b] > 0) fn.data[b] = std::sqrt(std::max(0.0, s_->noise_sq[b] / s_->noise_snapshots[b]));
+  }
 }
 
 FieldErrorSummary FieldErrorEstimator::finish(FieldSet& fields) const {
@@ -128,6 +184,7 @@ FieldErrorSummary FieldErrorEstimator::finish(FieldSet& fields) const {
     e.description = "statistical error of " + names[q] + " (batch means: standard deviation of the values of " +
                     std::to_string(n) + " blocks of " + std::to_string(group * per) + " snapshots over sqrt(blocks))";
   }
+  add_velocity_fluctuation(fields, snapshots);
   const auto& I = fields.at("I").data;
   const auto& I_err = fields.at("I_err").data;
   for (std::size_t b = 0; b < nb; ++b)

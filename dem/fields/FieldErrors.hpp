@@ -43,9 +43,11 @@ class FieldErrorEstimator {
   ~FieldErrorEstimator();
   void add(const SnapshotData& s);  // every snapshot, in time order
   // Adds NAME_err to `fields` (the run's pooled fields, whose `valid` and `I` it reads).
+  // Also adds v_fluct, v_fluct_err and v_fluct_noise (FieldErrors.cpp).
   FieldErrorSummary finish(std::map<std::string, Field>& fields) const;
 
  private:
+  void add_velocity_fluctuation(std::map<std::string, Field>& fields, std::size_t snapshots) const;
   struct State;
   std::unique_ptr<State> s_;
 };

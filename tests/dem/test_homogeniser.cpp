@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -442,4 +443,58 @@ TEST(FieldErrors, BatchMeansErrorMatchesTheScatterOverIndependentRuns) {
   const FieldSet few = pooled(rng, 6, false, &sum);
   EXPECT_EQ(sum.blocks, 0);
   for (double e : few.at("mu_err").data) EXPECT_TRUE(std::isnan(e));
+}
+
+// v_fluct: a bin velocity that oscillates about a mean as a sin(2π t/T) over whole periods has rms a/√2, no
+// bead noise (a uniform flow has no kinetic stress); beads moving independently about rest give
+// the noise level sqrt(2 s²/n) both measured and predicted (v_fluct_noise).
+TEST(FieldErrors, VelocityFluctuationOfAnOscillatingFlowAndOfIndependentBeads) {
+  HomogeniserOptions o;
+  o.min_beads = 1;
+  const auto pooled = [&](int snapshots, const std::function<SnapshotData(int)>& snapshot) {
+    const SnapshotData first = snapshot(0);
+    BinAccumulator acc(DrumGeometry::of(first), o);
+    FieldErrorEstimator err(DrumGeometry::of(first), o, snapshots);
+    for (int s = 0; s < snapshots; ++s) {
+      const SnapshotData snap = s == 0 ? first : snapshot(s);
+      acc.add(snap);
+      err.add(snap);
+    }
+    FieldSet f = derive(acc.primaries(), acc.bins(), DrumGeometry::of(first), o);
+    err.finish(f);
+    return f;
+  };
+  const double a = 0.01;
+  const FieldSet wave = pooled(40, [&](int s) {
+    const double v = a * std::sin(2 * std::numbers::pi * s / 8.0);
+    return lattice_snapshot(4 * 2.5 * d, [&](double, double) { return std::array{0.05 + v, -0.5 * v, 0.0}; });
+  });
+  std::size_t checked = 0;
+  for (std::size_t b = 0; b < wave.at("valid").data.size(); ++b) {
+    if (wave.at("valid").data[b] != 1) continue;
+    EXPECT_NEAR(at(wave, "v_fluct", b), a * std::sqrt(1.25 / 2), 1e-12) << b;
+    EXPECT_NEAR(at(wave, "v_fluct_noise", b), 0.0, 1e-9) << b;
+    EXPECT_GT(at(wave, "v_fluct_err", b), 0.0) << b;
+    ++checked;
+  }
+  ASSERT_GT(checked, 20u);
+
+  std::mt19937_64 rng(5);
+  const double noise = 0.02;
+  std::normal_distribution<double> dv(0.0, noise);
+  const FieldSet beads = pooled(200, [&](int) {
+    return lattice_snapshot(4 * 2.5 * d, [&](double, double) { return std::array{dv(rng), dv(rng), 0.0}; });
+  });
+  double ratio = 0;
+  checked = 0;
+  for (std::size_t b = 0; b < beads.at("valid").data.size(); ++b) {
+    if (beads.at("valid").data[b] != 1) continue;
+    const double n = at(beads, "count", b), expected = noise * std::sqrt(2.0 / n);  // n beads of variance noise² per component
+    EXPECT_NEAR(at(beads, "v_fluct_noise", b), expected, 0.1 * expected) << b;
+    EXPECT_LT(std::fabs(at(beads, "v_fluct", b) - expected), 4 * at(beads, "v_fluct_err", b) + 0.05 * expected) << b;
+    ratio += at(beads, "v_fluct", b) / at(beads, "v_fluct_noise", b);
+    ++checked;
+  }
+  ASSERT_GT(checked, 20u);
+  EXPECT_NEAR(ratio / static_cast<double>(checked), 1.0, 0.05);
 }
