@@ -127,16 +127,28 @@ std::vector<double> inverse_variance(const std::vector<double>& err, const std::
 }
 }  // namespace
 
-FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, FitWeight weight) {
+const char* stress_norm_name(StressNorm n) { return n == StressNorm::Jop ? "jop" : "standard"; }
+
+FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, FitWeight weight, StressNorm norm) {
   FitReport r;
   r.source = path;
+  r.norm = norm;
   r.sample = read_valid_bins(path, filter);
   std::vector<double> w_mu, w_phi;
   if (weight == FitWeight::Count) w_mu = w_phi = r.sample.count;
   if (weight == FitWeight::Error)
     w_mu = inverse_variance(r.sample.mu_err, "mu", path), w_phi = inverse_variance(r.sample.phi_err, "phi", path);
-  for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()})
+  // μ and its error in the standard norm; the weights 1/err² scale alike, so the fit is the same
+  // problem scaled (its coefficients of μ × √2, I₀ unchanged), solved as such.
+  const double f = stress_norm_factor(StressNorm::Standard);
+  std::vector<double> mu_standard, w_standard = w_mu;
+  for (double m : r.sample.mu) mu_standard.push_back(f * m);
+  if (weight == FitWeight::Error)
+    for (double& w : w_standard) w /= f * f;
+  for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()}) {
     r.laws.push_back(fit_law(m, r.sample.I, r.sample.mu, w_mu));
+    r.laws_standard.push_back(fit_law(m, r.sample.I, mu_standard, w_standard));
+  }
   r.phi = fit_law(phi_model(), r.sample.I, r.sample.phi, w_phi);
   return r;
 }
@@ -185,14 +197,22 @@ std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weigh
   for (std::size_t k = 0; k < r.sample.runs.size(); ++k) o << (k ? ", " : "") << "\"" << r.sample.runs[k] << "\"";
   o << "],\n  \"bins\": " << r.sample.I.size() << ",\n  \"I_range\": [" << num(f.I_min) << ", "
     << (std::isinf(f.I_max) ? std::string("null") : num(f.I_max)) << "],\n  \"weighted\": " << (weight != FitWeight::None ? "true" : "false") << ", \"weight\": \""
-    << fit_weight_name(weight) << "\""
-    << ",\n  \"laws\": {\n";
-  for (std::size_t k = 0; k < r.laws.size(); ++k) {
-    o << "    \"" << r.laws[k].model.name << "\": ";
-    json_fit(o, r.laws[k], r.sample);
-    o << (k + 1 < r.laws.size() ? ",\n" : "\n");
-  }
-  o << "  },\n  \"phi\": ";
+    << fit_weight_name(weight) << "\"";
+  const StressNorm other = r.norm == StressNorm::Jop ? StressNorm::Standard : StressNorm::Jop;
+  const auto laws = [&](const std::vector<LawFit>& fits, const char* indent) {
+    o << "{\n";
+    for (std::size_t k = 0; k < fits.size(); ++k) {
+      o << indent << "  \"" << fits[k].model.name << "\": ";
+      json_fit(o, fits[k], r.sample);
+      o << (k + 1 < fits.size() ? ",\n" : "\n");
+    }
+    o << indent << "}";
+  };
+  o << ",\n  \"stress_norm\": \"" << stress_norm_name(r.norm) << "\", \"laws\": ";
+  laws(r.laws_in(r.norm), "  ");
+  o << ",\n  \"other_norm\": {\"stress_norm\": \"" << stress_norm_name(other) << "\", \"laws\": ";
+  laws(r.laws_in(other), "  ");
+  o << "},\n  \"phi\": ";
   json_fit(o, r.phi, r.sample);
   o << "\n}\n";
   return o.str();
@@ -203,7 +223,7 @@ std::string fits_table(const FitReport& r) {
   o << "Fits over " << r.sample.I.size() << " valid bins of " << r.sample.runs.size() << " run(s) in " << r.source << "\n";
   char buf[160];
   std::snprintf(buf, sizeof buf, "%-10s %-7s %14s %14s %10s\n", "law", "param", "value", "std. error", "RMSE");
-  o << buf;
+  const std::string header = buf;
   const auto rows = [&](const LawFit& l) {
     const FitModel& m = l.model;
     const FitResult& f = l.result;
@@ -217,8 +237,14 @@ std::string fits_table(const FitReport& r) {
       o << buf;
     }
   };
-  for (const auto& l : r.laws) rows(l);
+  const StressNorm other = r.norm == StressNorm::Jop ? StressNorm::Standard : StressNorm::Jop;
+  o << "mu = |tau|/p with the " << stress_norm_name(r.norm) << " stress norm"
+    << (r.norm == StressNorm::Jop ? " (SPEC's, sqrt(tau:tau/2))" : " (sqrt(tau:tau))") << ":\n" << header;
+  for (const auto& l : r.laws_in(r.norm)) rows(l);
   rows(r.phi);
+  o << "the same in the " << stress_norm_name(other) << " stress norm"
+    << (other == StressNorm::Jop ? " (SPEC's, sqrt(tau:tau/2))" : " (sqrt(tau:tau) = sqrt(2) x SPEC's)") << ":\n" << header;
+  for (const auto& l : r.laws_in(other)) rows(l);
   return o.str();
 }
 
@@ -234,7 +260,8 @@ std::string continuum_unusable(const LawFit& l) {
 std::string openfoam_fragment(const FitReport& r) {
   std::ostringstream o;
   o << "// mu(I) coefficients fitted to the DEM by `compare fit " << r.source << "` (" << r.sample.I.size()
-    << " valid bins). #include this file in constant/transportProperties.\n";
+    << " valid bins), mu = |tau|_J/p in SPEC's stress norm (the continuum's). #include this file in "
+       "constant/transportProperties.\n";
   for (std::size_t k = 0; k < r.laws.size(); ++k) {
     const std::string dict = r.laws[k].model.name + "Coeffs";
     if (!r.laws[k].ok()) {

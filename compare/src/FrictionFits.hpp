@@ -1,5 +1,6 @@
 #pragma once
 // The fits of SPEC §4 on the valid bins of dem.h5: the three friction laws μ(I) and φ(I).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,21 @@ struct LawFit {
   bool ok() const { return error.empty(); }
 };
 
+// The stress norm of μ = |τ|/p (SPEC §3, §7): SPEC's |τ|_J = sqrt(½ τ:τ) (τ_xy in simple shear),
+// the continuum's; or the standard sqrt(τ:τ) = √2 |τ|_J, as papers also write it.
+enum class StressNorm { Jop, Standard };
+const char* stress_norm_name(StressNorm n);
+inline double stress_norm_factor(StressNorm n) { return n == StressNorm::Standard ? std::sqrt(2.0) : 1.0; }
+
 struct FitReport {
   std::string source;
-  BinSample sample;
-  std::vector<LawFit> laws;  // Jop, da Cruz, log-linear
+  BinSample sample;          // μ in SPEC's norm
+  std::vector<LawFit> laws;  // Jop, da Cruz, log-linear, in SPEC's norm (what the continuum runs)
+  std::vector<LawFit> laws_standard;  // the same fitted to μ in the standard norm
   LawFit phi;
+  StressNorm norm = StressNorm::Jop;  // the norm the table and fits.json's "laws" give
   bool any() const;          // at least one law fitted
+  const std::vector<LawFit>& laws_in(StressNorm n) const { return n == StressNorm::Jop ? laws : laws_standard; }
 };
 
 // One law on its own: one the data cannot determine, or whose fit does not converge, is reported
@@ -49,8 +59,12 @@ LawFit fit_law(const FitModel& m, const std::vector<double>& x, const std::vecto
 // quantity (weighted least squares on the homogeniser's statistical errors).
 enum class FitWeight { None, Count, Error };
 const char* fit_weight_name(FitWeight w);
-FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, FitWeight weight);
+// The laws are fitted in both stress norms; `norm` is the one reported first.
+FitReport fit_dem_fields(const std::string& dem_h5, const SampleFilter& f, FitWeight weight,
+                         StressNorm norm = StressNorm::Jop);
 
+// "laws": the fits in r.norm, "other_norm": {"stress_norm", "laws"} in the other; muIFits is
+// always in SPEC's norm, the continuum's.
 std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weight);
 std::string fits_table(const FitReport& r);
 // The fitted coefficients as OpenFOAM dictionary entries (JopMuICoeffs, daCruzMuICoeffs,

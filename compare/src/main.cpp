@@ -165,6 +165,11 @@ int main(int argc, char** argv) {
   fitc->add_option("--weight", weight,
                    "none (the reference study), count (beads per bin) or error (1/err^2 of mu and phi, from dem.h5's *_err)")
       ->check(CLI::IsMember({"none", "count", "error"}))->capture_default_str();
+  std::string stress_norm = "jop";
+  fitc->add_option("--stress-norm", stress_norm,
+                   "jop: mu = |tau|_J/p, |tau|_J = sqrt(tau:tau/2) (SPEC's, the continuum's); standard: sqrt(tau:tau), "
+                   "sqrt(2) larger. The other norm's fits are written beside.")
+      ->check(CLI::IsMember({"jop", "standard"}))->capture_default_str();
   std::string drum_case;
   int drum_times = 1;
   double drum_bin = 2.5;
@@ -211,7 +216,7 @@ int main(int argc, char** argv) {
   try {
     if (!(filter.I_min < filter.I_max)) throw FitError("--I-min must be below --I-max");
     const FitWeight weighted = weight == "count" ? FitWeight::Count : weight == "error" ? FitWeight::Error : FitWeight::None;
-    const FitReport r = fit_dem_fields(dem_h5, filter, weighted);
+    const FitReport r = fit_dem_fields(dem_h5, filter, weighted, stress_norm == "standard" ? StressNorm::Standard : StressNorm::Jop);
     std::filesystem::create_directories(out);
     write_text(out + "/fits.json", fits_json(r, filter, weighted));
     write_text(out + "/muIFits", openfoam_fragment(r));

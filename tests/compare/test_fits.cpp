@@ -8,9 +8,11 @@
 #include <random>
 
 #include "FrictionFits.hpp"
+#include "Hdf5File.hpp"
 #include "MuILaws.hpp"
 
 using namespace rheodrum;
+namespace fs = std::filesystem;
 
 namespace {
 struct Synthetic {
@@ -119,4 +121,43 @@ TEST(Fits, LawsAndDerivatives) {
   const muI::LogLinearLaw l{0.5, 0.03, 0.2};
   EXPECT_NEAR(l.dmu_dI(I), (l.mu(I + h) - l.mu(I - h)) / (2 * h), 1e-7);
   EXPECT_NEAR(muI::nu(muI::DaCruzLaw{0.25, 1.1}, 0.5), 0.5 * 1.1 / 0.8, 1e-15);
+}
+
+// The standard stress norm |τ| = √(τ:τ) is √2 SPEC's |τ|_J for every tensor: fitted to μ in it,
+// every law's μ-coefficients, their standard errors and the RMSE are √2 SPEC's, I₀ the same;
+// fits.json labels both sets and muIFits (the continuum's) is SPEC's whichever is reported first.
+TEST(Fits, TheStandardStressNormIsSqrtTwoTimesSpecs) {
+  const fs::path path = fs::temp_directory_path() / "rheodrum-test-stress-norm.h5";
+  const Synthetic s = draw(jop_model(), {0.38, 0.64, 0.28}, 0.02, 5);
+  {
+    Hdf5File f = Hdf5File::create(path.string());
+    f.create_group("/rpm10");
+    const std::size_t n = s.I.size();
+    f.write("/rpm10/valid", std::vector<double>(n, 1.0), n, 1);
+    f.write("/rpm10/I", s.I, n, 1);
+    f.write("/rpm10/mu", s.mu, n, 1);
+    f.write("/rpm10/phi", std::vector<double>(n, 0.6), n, 1);
+    f.write("/rpm10/count", std::vector<double>(n, 50.0), n, 1);
+    f.close();
+  }
+  const FitReport spec = fit_dem_fields(path.string(), {}, FitWeight::None);
+  const FitReport standard = fit_dem_fields(path.string(), {}, FitWeight::None, StressNorm::Standard);
+  ASSERT_EQ(spec.laws.size(), 3u);
+  ASSERT_EQ(spec.laws_standard.size(), 3u);
+  for (std::size_t l = 0; l < spec.laws.size(); ++l) {
+    const LawFit &j = spec.laws[l], &st = spec.laws_standard[l];
+    ASSERT_TRUE(j.ok() && st.ok()) << j.model.name << ": " << j.error << st.error;
+    for (std::size_t k = 0; k < j.model.parameters.size(); ++k) {
+      const double factor = j.model.parameters[k] == "I0" ? 1.0 : std::sqrt(2.0);
+      EXPECT_NEAR(st.result.value[k] / j.result.value[k], factor, 1e-3) << j.model.name << " " << j.model.parameters[k];
+      EXPECT_NEAR(st.result.std_error[k] / j.result.std_error[k], factor, 1e-2) << j.model.name << " " << j.model.parameters[k];
+    }
+    EXPECT_NEAR(st.result.rmse / j.result.rmse, std::sqrt(2.0), 1e-6) << j.model.name;
+  }
+  const std::string json = fits_json(standard, {}, FitWeight::None);
+  EXPECT_NE(json.find("\"stress_norm\": \"standard\", \"laws\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"other_norm\": {\"stress_norm\": \"jop\""), std::string::npos) << json;
+  EXPECT_EQ(openfoam_fragment(standard), openfoam_fragment(spec));
+  EXPECT_NE(fits_table(standard).find("standard stress norm"), std::string::npos);
+  fs::remove(path);
 }
