@@ -9,6 +9,7 @@
 #include "BinSampling.hpp"
 #include "ChangePoint.hpp"
 #include "Comparison.hpp"
+#include "MeshUncertainty.hpp"
 #include "MuILaws.hpp"
 
 using namespace rheodrum;
@@ -263,4 +264,40 @@ TEST(Compare, ARegularisedBinIsNeverCountedAsIllposed) {
   for (const BinnedMedian& m : clean.medians) in_clean_fit += m.n;
   EXPECT_EQ(in_fit, in_clean_fit - marked);  // the change point is fitted over unregularised bins
   for (const BinnedMedian& m : k.medians) EXPECT_LT(m.e_median, 1e-12);
+}
+
+// Richardson and Roache's GCI (SPEC §7) on f(h) = f0 + C h^p, exact: three levels give the
+// order p, the extrapolation f0 and GCI = 1.25 |f1 - f0|; two give the same with the order
+// assumed (F_s = 3); oscillating or diverging levels fall back to two, and say so.
+TEST(MeshUncertainty, RichardsonAndTheGciOfAKnownOrder) {
+  const double f0 = 2.26, C = -0.8, p = 1.5, r = 2;
+  std::vector<double> f;
+  for (double h : {0.25, 0.5, 1.0}) f.push_back(f0 + C * std::pow(h, p));
+  const MeshUncertainty three = mesh_uncertainty(f, r);
+  EXPECT_EQ(three.convergence, "monotone");
+  EXPECT_NEAR(three.observed_order, p, 1e-12);
+  EXPECT_NEAR(three.order, p, 1e-12);
+  EXPECT_NEAR(three.extrapolated, f0, 1e-12);
+  EXPECT_NEAR(three.gci, 1.25 * std::fabs(f[0] - f0), 1e-12);
+  EXPECT_DOUBLE_EQ(three.safety, 1.25);
+  GciOptions o;
+  o.assumed_order = p;
+  const MeshUncertainty two = mesh_uncertainty({f[0], f[1]}, r, o);
+  EXPECT_EQ(two.convergence, "two levels");
+  EXPECT_NEAR(two.extrapolated, f0, 1e-12);
+  EXPECT_NEAR(two.gci, 3 * std::fabs(f[0] - f0), 1e-12);
+  // An observed order above the formal one: the GCI takes the formal order.
+  std::vector<double> fast;
+  for (double h : {0.25, 0.5, 1.0}) fast.push_back(f0 + C * std::pow(h, 3.0));
+  const MeshUncertainty capped = mesh_uncertainty(fast, r);
+  EXPECT_NEAR(capped.observed_order, 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(capped.order, 2.0);
+  EXPECT_NEAR(capped.gci, 1.25 * std::fabs(fast[0] - fast[1]) / 3.0, 1e-12);
+  const MeshUncertainty osc = mesh_uncertainty({1.0, 1.1, 0.8}, r);
+  EXPECT_EQ(osc.convergence, "oscillatory");
+  EXPECT_DOUBLE_EQ(osc.safety, 3.0);
+  EXPECT_NEAR(osc.gci, 3 * 0.1 / (r - 1), 1e-12);
+  EXPECT_EQ(mesh_uncertainty({1.0, 1.2, 1.3}, r).convergence, "divergent");
+  EXPECT_EQ(mesh_uncertainty({1.0, 1.0, 1.0}, r).gci, 0.0);
+  EXPECT_TRUE(std::isnan(mesh_uncertainty({1.0, NAN}, r).gci));
 }
