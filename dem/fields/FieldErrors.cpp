@@ -96,6 +96,10 @@ void FieldErrorEstimator::add_velocity_fluctuation(FieldSet& fields, std::size_t
   };
   Field& fl = make("v_fluct", "rms over snapshots of the in-plane bin velocity about its mean");
   Field& fe = make("v_fluct_err", "statistical error of v_fluct (autocorrelation of the squared departure)");
+  Field& ve = fields["v_err"];
+  ve.data.assign(3 * nb, NAN), ve.components = 3, ve.unit = "m/s";
+  ve.description = "statistical error of v's in-plane components: their rms over snapshots times sqrt(2 tau / snapshots), "
+                   "tau their integrated autocorrelation time (axial: NaN)";
   Field& fn = make("v_fluct_noise", "v_fluct of beads moving independently: each snapshot's in-plane bead variance over (beads - 1), averaged, square root");
   for (std::size_t b = 0; b < nb && snapshots >= 2; ++b) {
     if (valid[b] != 1) continue;
@@ -107,6 +111,16 @@ void FieldErrorEstimator::add_velocity_fluctuation(FieldSet& fields, std::size_t
         finite = finite && std::isfinite(x), m[c] += x / static_cast<double>(snapshots);
       }
     if (!finite) continue;
+    for (int c = 0; c < 2; ++c) {  // the error of the mean velocity, per component
+      std::vector<double> x(snapshots);
+      double var = 0;
+      for (std::size_t t = 0; t < snapshots; ++t) {
+        x[t] = s_->velocity[(t * nb + b) * 2 + static_cast<std::size_t>(c)];
+        var += (x[t] - m[c]) * (x[t] - m[c]) / static_cast<double>(snapshots - 1);
+      }
+      ve.data[3 * b + static_cast<std::size_t>(c)] =
+          std::sqrt(var * 2 * integrated_autocorrelation_time(x) / static_cast<double>(snapshots));
+    }
     std::vector<double> sq(snapshots);
     double mean_sq = 0;
     for (std::size_t t = 0; t < snapshots; ++t) {

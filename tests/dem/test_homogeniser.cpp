@@ -447,7 +447,8 @@ TEST(FieldErrors, BatchMeansErrorMatchesTheScatterOverIndependentRuns) {
 
 // v_fluct: a bin velocity that oscillates about a mean as a sin(2π t/T) over whole periods has rms a/√2, no
 // bead noise (a uniform flow has no kinetic stress); beads moving independently about rest give
-// the noise level sqrt(2 s²/n) both measured and predicted (v_fluct_noise).
+// the noise level sqrt(2 s²/n) both measured and predicted (v_fluct_noise), and their mean
+// velocity's error v_err is the scatter of a mean of n beads over the snapshots.
 TEST(FieldErrors, VelocityFluctuationOfAnOscillatingFlowAndOfIndependentBeads) {
   HomogeniserOptions o;
   o.min_beads = 1;
@@ -485,7 +486,7 @@ TEST(FieldErrors, VelocityFluctuationOfAnOscillatingFlowAndOfIndependentBeads) {
   const FieldSet beads = pooled(200, [&](int) {
     return lattice_snapshot(4 * 2.5 * d, [&](double, double) { return std::array{dv(rng), dv(rng), 0.0}; });
   });
-  double ratio = 0;
+  double ratio = 0, err_ratio = 0;
   checked = 0;
   for (std::size_t b = 0; b < beads.at("valid").data.size(); ++b) {
     if (beads.at("valid").data[b] != 1) continue;
@@ -493,8 +494,11 @@ TEST(FieldErrors, VelocityFluctuationOfAnOscillatingFlowAndOfIndependentBeads) {
     EXPECT_NEAR(at(beads, "v_fluct_noise", b), expected, 0.1 * expected) << b;
     EXPECT_LT(std::fabs(at(beads, "v_fluct", b) - expected), 4 * at(beads, "v_fluct_err", b) + 0.05 * expected) << b;
     ratio += at(beads, "v_fluct", b) / at(beads, "v_fluct_noise", b);
+    // The mean velocity's error: each component's bin mean scatters by noise/sqrt(n) per snapshot.
+    for (int c = 0; c < 2; ++c) err_ratio += at(beads, "v_err", b, c) / (noise / std::sqrt(n * 200.0)) / 2;
     ++checked;
   }
   ASSERT_GT(checked, 20u);
   EXPECT_NEAR(ratio / static_cast<double>(checked), 1.0, 0.05);
+  EXPECT_NEAR(err_ratio / static_cast<double>(checked), 1.0, 0.1);
 }
