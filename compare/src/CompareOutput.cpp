@@ -57,6 +57,56 @@ void write_profile(Hdf5File& f, const string& group, const DrumMetrics& m) {
   f.attribute(group, "t_down_x", m.t_down[0]);
   f.attribute(group, "t_down_y", m.t_down[1]);
 }
+
+string uncertainty_json(const MeshUncertainty& u, double fine) {
+  std::ostringstream o;
+  o << "{\"fine\": " << json_number(fine) << ", \"extrapolated\": " << json_number(u.extrapolated)
+    << ", \"gci\": " << json_number(u.gci) << ", \"order\": " << json_number(u.order) << ", \"observed_order\": "
+    << json_number(u.observed_order) << ", \"safety_factor\": " << json_number(u.safety) << ", \"convergence\": "
+    << json_string(u.convergence) << "}";
+  return o.str();
+}
+
+string counts_json(const std::map<string, std::pair<std::size_t, std::size_t>>& m) {
+  std::ostringstream o;
+  bool first = true;
+  for (const auto& [name, n] : m)
+    o << (first ? "" : ", ") << json_string(name) << ": {\"significant\": " << n.first << ", \"compared\": " << n.second
+      << "}", first = false;
+  return string("{").append(o.str()).append("}");
+}
+
+// A drum measure by its name in MeshSeries::measures.
+double measure_value(const DrumMetrics& m, const string& name) {
+  if (name == "angle_deg") return m.angle_deg;
+  if (name == "surface_velocity") return m.surface_velocity;
+  if (name == "layer_thickness") return m.layer_thickness;
+  return m.equilibrium_depth;
+}
+
+string mesh_series_json(const Comparison& c) {
+  std::ostringstream o;
+  o << "[";
+  for (std::size_t q = 0; q < c.mesh_series.size(); ++q) {
+    const MeshSeries& s = c.mesh_series[q];
+    const CaseComparison& fine = c.cases[s.cases[0]];
+    o << (q ? ",\n    " : "\n    ") << "{\"cases\": [";
+    for (std::size_t k = 0; k < s.cases.size(); ++k) o << (k ? ", " : "") << json_string(c.cases[s.cases[k]].name);
+    o << "], \"cells_per_bead\": [";
+    for (std::size_t k = 0; k < s.cells_per_bead.size(); ++k) o << (k ? ", " : "") << json_number(s.cells_per_bead[k]);
+    o << "], \"ratio\": " << json_number(s.ratio) << ",\n     \"measures\": {";
+    bool first = true;
+    for (const auto& [name, u] : s.measures)
+      o << (first ? "" : ", ") << json_string(name) << ": " << uncertainty_json(u, measure_value(fine.metrics, name)), first = false;
+    o << "},\n     \"velocity\": {\"significant_if\": \"|U - v|/(Omega R) above both the GCI of U and the DEM's |v_err|\", "
+         "\"by_class\": " << counts_json(s.significant_by_class) << ", \"by_region\": "
+      << counts_json(s.significant_by_region) << "}}";
+  }
+  o << (c.mesh_series.empty() ? "]" : "\n  ]") << ",\n  \"mesh_notes\": [";
+  for (std::size_t k = 0; k < c.mesh_notes.size(); ++k) o << (k ? ", " : "") << json_string(c.mesh_notes[k]);
+  o << "]";
+  return o.str();
+}
 }  // namespace
 
 string metrics_json(const Comparison& c, const string& dem_h5) {
@@ -106,7 +156,7 @@ string metrics_json(const Comparison& c, const string& dem_h5) {
         << ", \"continuum_bed_unregularised\": " << json_number(k.laws[l].continuum_fraction) << "}";
     o << "}}" << (q + 1 < c.cases.size() ? ",\n" : "\n");
   }
-  o << "  ]\n}\n";
+  o << "  ],\n  \"mesh_series\": " << mesh_series_json(c) << "\n}\n";
   return o.str();
 }
 
@@ -158,6 +208,19 @@ void write_compare_h5(const Comparison& c, const string& path) {
       }
       write_profile(f, g, k.metrics);
     }
+    for (const MeshSeries& s : c.mesh_series) {
+      const string g = string("mesh_series/").append(c.cases[s.cases[0]].name);
+      if (!f.exists("mesh_series")) f.create_group("mesh_series");
+      f.create_group(g);
+      f.attribute(g, "ratio", s.ratio);
+      string names;
+      for (std::size_t k : s.cases) names.append(names.empty() ? "" : " ").append(c.cases[k].name);
+      f.attribute(g, "cases", names);
+      f.write(g + "/gci_velocity", s.gci_velocity, {ny, nx});
+      f.write(g + "/dem_error", s.dem_error, {ny, nx});
+      f.write(g + "/significant", std::vector<double>(s.significant.begin(), s.significant.end()), {ny, nx});
+      f.attribute(g + "/significant", "values", string("-1 not compared on every mesh, 0 within the bands, 1 significant"));
+    }
   }
   commit_file(path + ".tmp", path);
 }
@@ -183,6 +246,27 @@ string compare_summary(const Comparison& c) {
   o << "(errors: median |U - v| / ΩR over the bins compared; well/ill: C(I_DEM) of the case's law <= 0 / > 0 where\n"
        " the continuum is unregularised, reg: bins with regularised material; I*: below it the error rises, hinge fit\n"
        " over the unregularised bins)\n";
+  for (const MeshSeries& s : c.mesh_series) {
+    const CaseComparison& fine = c.cases[s.cases[0]];
+    string names;
+    for (std::size_t k : s.cases) names.append(names.empty() ? "" : ", ").append(c.cases[k].name);
+    std::snprintf(line, sizeof line, "mesh uncertainty of %s (meshes %s, ratio %.3g; GCI, SPEC §7):\n", fine.name.c_str(),
+                  names.c_str(), s.ratio);
+    o << line;
+    for (const auto& [name, u] : s.measures) {
+      const double scale = name == "angle_deg" ? 1.0 : name == "surface_velocity" ? 1.0 / vw : 1e3;
+      const char* unit = name == "angle_deg" ? "°" : name == "surface_velocity" ? " ΩR" : " mm";
+      std::snprintf(line, sizeof line, "  %-18s %9.4g ± %-9.3g%s (extrapolated %.4g; order %.3g, %s)\n", name.c_str(),
+                    scale * measure_value(fine.metrics, name), scale * u.gci, unit, scale * u.extrapolated, u.order,
+                    u.convergence.c_str());
+      o << line;
+    }
+    o << "  velocity: bins significant (|U - v| above both the GCI and the DEM's error) / compared:";
+    for (const auto& [cls, n] : s.significant_by_class) o << " " << cls << " " << n.first << "/" << n.second << ";";
+    for (const auto& [reg, n] : s.significant_by_region) o << " " << reg << " " << n.first << "/" << n.second << ";";
+    o << "\n";
+  }
+  for (const string& note : c.mesh_notes) o << "no mesh uncertainty: " << note << "\n";
   return o.str();
 }
 

@@ -1,5 +1,6 @@
 #include "Comparison.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -176,7 +177,81 @@ Comparison compare_runs(DemRun dem, const std::vector<ContinuumCells>& cases, co
     check_same_drum(c.dem, cells);
     c.cases.push_back(compare_case(c, cells));
   }
+  find_mesh_series(c, cases);
   return c;
+}
+
+void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, const GciOptions& o) {
+  // Alike: the same law and coefficients, regularisation and speed.
+  std::map<std::string, std::vector<std::size_t>> groups;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const ContinuumCells& x = cases[k];
+    if (!std::isfinite(x.cells_per_bead)) continue;
+    std::string key = x.law + "|" + x.regularisation + "|" + std::to_string(x.rpm);
+    const auto own = x.coefficients.find(x.law);
+    if (own != x.coefficients.end())
+      for (const auto& [name, v] : own->second) key += "|" + name + "=" + std::to_string(v);
+    groups[key].push_back(k);
+  }
+  const DemRun& d = c.dem;
+  const double vw = d.wall_speed();
+  for (auto& [key, members] : groups) {
+    if (members.size() < 2) continue;
+    std::sort(members.begin(), members.end(),
+              [&](std::size_t a, std::size_t b) { return cases[a].cells_per_bead > cases[b].cells_per_bead; });
+    std::string names;
+    for (std::size_t k : members) names.append(names.empty() ? "" : ", ").append(cases[k].name);
+    if (members.size() > 3) {
+      c.mesh_notes.push_back(names + ": more than three meshes of one drum; give two or three");
+      continue;
+    }
+    MeshSeries s;
+    s.cases = members;
+    for (std::size_t k : members) s.cells_per_bead.push_back(cases[k].cells_per_bead);
+    s.ratio = s.cells_per_bead[0] / s.cells_per_bead[1];
+    bool equal_cells = !(s.ratio > 1 + 1e-9);
+    for (std::size_t k = 2; k < members.size(); ++k)
+      equal_cells = equal_cells || std::fabs(s.cells_per_bead[k - 1] / s.cells_per_bead[k] / s.ratio - 1) > 1e-6;
+    if (equal_cells) {
+      c.mesh_notes.push_back(names + ": the meshes are not refined by one ratio (cellsPerBead), so no mesh uncertainty");
+      continue;
+    }
+    const std::size_t nb = d.grid.size();
+    s.gci_velocity.assign(nb, NAN), s.dem_error.assign(nb, NAN), s.significant.assign(nb, -1);
+    s.bin_x.resize(nb), s.bin_y.resize(nb);
+    const CaseComparison& fine = c.cases[members[0]];
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::vector<double> ux, uy;
+      for (std::size_t k : members) ux.push_back(c.cases[k].du[b]), uy.push_back(c.cases[k].dv[b]);
+      if (!std::all_of(ux.begin(), ux.end(), [](double v) { return std::isfinite(v); }) ||
+          !std::all_of(uy.begin(), uy.end(), [](double v) { return std::isfinite(v); }))
+        continue;  // not compared on every mesh
+      s.bin_x[b] = mesh_uncertainty(ux, s.ratio, o);
+      s.bin_y[b] = mesh_uncertainty(uy, s.ratio, o);
+      s.gci_velocity[b] = std::hypot(s.bin_x[b].gci, s.bin_y[b].gci);
+      s.dem_error[b] = std::hypot(d.v_err[3 * b], d.v_err[3 * b + 1]) / vw;
+      // No DEM error (too few snapshots): then the mesh band alone decides.
+      const double dem_band = std::isfinite(s.dem_error[b]) ? s.dem_error[b] : 0.0;
+      const double round_off = 1e-9;  // [ΩR] meshes that agree exactly leave no band
+      s.significant[b] = fine.error[b] > std::max({s.gci_velocity[b], dem_band, round_off});
+      const auto count = [&](std::map<std::string, std::pair<std::size_t, std::size_t>>& m, const std::string& name) {
+        m[name].first += s.significant[b] == 1, m[name].second += 1;
+      };
+      count(s.significant_by_class, "all");
+      if (fine.posedness_dem[b] >= 0) count(s.significant_by_class, posedness_name(fine.posedness_dem[b]));
+      if (c.region[b] >= 0) count(s.significant_by_region, region_name(c.region[b]));
+    }
+    const auto measure = [&](const char* name, double DrumMetrics::*field) {
+      std::vector<double> f;
+      for (std::size_t k : members) f.push_back(c.cases[k].metrics.*field);
+      s.measures[name] = mesh_uncertainty(f, s.ratio, o);
+    };
+    measure("angle_deg", &DrumMetrics::angle_deg);
+    measure("surface_velocity", &DrumMetrics::surface_velocity);
+    measure("layer_thickness", &DrumMetrics::layer_thickness);
+    measure("equilibrium_depth", &DrumMetrics::equilibrium_depth);
+    c.mesh_series.push_back(std::move(s));
+  }
 }
 
 }  // namespace rheodrum

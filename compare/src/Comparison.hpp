@@ -12,6 +12,7 @@
 #include "DemRun.hpp"
 #include "DrumMetrics.hpp"
 #include "LawCoefficients.hpp"
+#include "MeshUncertainty.hpp"
 
 namespace rheodrum {
 
@@ -78,13 +79,38 @@ struct CaseComparison {
   std::vector<LawIllposedness> laws;
 };
 
+// One drum on two or three meshes (cases alike but for cellsPerBead, refined by one ratio): the
+// mesh uncertainty of its finest mesh (MeshUncertainty.hpp) per bin and per drum measure, and
+// where its difference from the DEM is significant: beyond both the mesh band and the DEM's
+// statistical error (SPEC §7).
+struct MeshSeries {
+  std::vector<std::size_t> cases;  // into Comparison::cases, finest first
+  std::vector<double> cells_per_bead;
+  double ratio = NAN;              // refinement ratio between neighbours
+  // Per bin, normalised by ΩR, NaN where not compared on every level: the GCI of the velocity
+  // (|(GCI of U_x, GCI of U_y)|) and the DEM's statistical error |v_err|.
+  std::vector<double> gci_velocity, dem_error;
+  std::vector<int> significant;    // 1: |U − v| exceeds both; 0: not; -1: not compared on every level
+  std::vector<MeshUncertainty> bin_x, bin_y;  // per bin, the velocity components' (for the bands)
+  std::map<std::string, MeshUncertainty> measures;  // angle_deg, surface_velocity, layer_thickness, equilibrium_depth
+  // Significant bins per class (posedness on the DEM's I, of the finest case) and per region:
+  // {significant, compared}.
+  std::map<std::string, std::pair<std::size_t, std::size_t>> significant_by_class, significant_by_region;
+};
+
 struct Comparison {
   DemRun dem;
   CompareOptions options;
   DrumMetrics dem_metrics;
   std::vector<int> region;                      // per bin
   std::vector<CaseComparison> cases;
+  std::vector<MeshSeries> mesh_series;          // drums given on several meshes
+  std::vector<std::string> mesh_notes;          // cases alike on meshes that make no series, and why
 };
+
+// The series among the cases: same law, coefficients, regularisation and speed, different
+// cellsPerBead, two or three of them with one ratio.
+void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, const GciOptions& o = {});
 
 Comparison compare_runs(DemRun dem, const std::vector<ContinuumCells>& cases, const CompareOptions& o = {});
 

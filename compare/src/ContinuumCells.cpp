@@ -27,6 +27,7 @@ ContinuumCells read_continuum_cells(const std::string& path) {
   c.fill = f.read_double_attribute("/", "fill");
   c.rpm = f.read_double_attribute("/", "rpm");
   c.thickness = f.read_double_attribute("/", "thickness");
+  if (f.has_attribute("/", "cellsPerBead")) c.cells_per_bead = f.read_double_attribute("/", "cellsPerBead");
   std::size_t rows = 0, cols = 0;
   c.times = f.read_doubles("times", rows, cols);
   c.polygon = f.read_doubles("polygon", rows, cols);

@@ -1,6 +1,7 @@
 #pragma once
 // A continuum drum case as `compare` sees it: each cell's cross-section polygon and axial extent,
 // and its time-averaged granular fields, as exported by python/rheodrum/foam_cells.py.
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@ struct ContinuumCells {
   std::map<std::string, std::map<std::string, double>> coefficients;  // law → coefficient → value
   double drum_radius = 0, particle_diameter = 0, particle_density = 0, omega = 0, fill = 0, rpm = 0;
   double thickness = 0;      // axial extent of the mesh [m]
+  double cells_per_bead = NAN;  // the mesh level (drumProperties cellsPerBead)
   std::vector<double> times; // the write times averaged
   std::size_t n = 0, width = 0;
   std::vector<double> polygon;  // n × width × 2, anticlockwise, NaN-padded

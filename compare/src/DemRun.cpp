@@ -55,6 +55,7 @@ DemRun read_dem_run(const std::string& path, const std::string& run, double rpm_
     throw std::runtime_error(path + g + ": the stored case file does not parse: " + std::string(e.description()));
   }
   d.v = read(f, g + "/v");
+  d.v_err = f.exists(g + "/v_err") ? read(f, g + "/v_err") : std::vector<double>(d.v.size(), NAN);
   d.phi = read(f, g + "/phi");
   d.p = read(f, g + "/p");
   d.I = read(f, g + "/I");

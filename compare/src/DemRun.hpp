@@ -16,6 +16,7 @@ struct DemRun {
   double drum_radius = 0, bead_diameter = 0, bead_density = 0, length_z = 0;
   double rpm = 0, omega = 0, fill = 0, bed_packing_fraction = 0;
   std::vector<double> v;  // 3 per bin
+  std::vector<double> v_err;  // its statistical error, 3 per bin (NaN where dem.h5 has none)
   std::vector<double> phi, p, I, mu, gamma_dot;
   std::vector<std::int64_t> valid;
   double wall_speed() const { return omega * drum_radius; }

@@ -181,7 +181,8 @@ def main():
             g = f.create_group(f"coefficients/{law}")
             for k, v in values.items():
                 g.attrs[k] = v
-        for k in ("drumRadius", "particleDiameter", "particleDensity", "omega", "fill", "rpm", "rhoBulk", "pMin"):
+        for k in ("drumRadius", "particleDiameter", "particleDensity", "omega", "fill", "rpm", "rhoBulk", "pMin",
+                  "cellsPerBead"):
             v = derived.get(k, props.get(k))
             if v is not None:
                 f.attrs[k] = float(v)

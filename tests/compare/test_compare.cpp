@@ -301,3 +301,55 @@ TEST(MeshUncertainty, RichardsonAndTheGciOfAKnownOrder) {
   EXPECT_EQ(mesh_uncertainty({1.0, 1.0, 1.0}, r).gci, 0.0);
   EXPECT_TRUE(std::isnan(mesh_uncertainty({1.0, NAN}, r).gci));
 }
+
+// A drum on three meshes whose velocity in the rising bed departs from the DEM's by e(h) =
+// A h^1.5 (h = 1/cellsPerBead) converges to the DEM: the GCI bounds its finest error, so no bin is
+// significant; add an offset of 0.3 ΩR that no refinement removes and every such bin is, unless the
+// DEM's own error is larger. Cases alike on one mesh level make no series and say so.
+TEST(Compare, MeshSeriesCallsSignificantOnlyWhatTheMeshesDoNotExplain) {
+  DemRun d = synthetic_dem();
+  d.v_err.assign(d.v.size(), 0.0);
+  const double vw = d.omega * d.drum_radius;
+  const Comparison plain = compare_runs(d, {continuum_from(d)});
+  const auto series = [&](double offset) {
+    std::vector<ContinuumCells> cases;
+    for (double cpb : {0.5, 2.0, 1.0}) {  // any order: the finest first is compare's
+      ContinuumCells c = continuum_from(d);
+      c.name = "level-" + std::to_string(cpb), c.cells_per_bead = cpb;
+      const double e = 0.2 * vw * std::pow(1 / cpb, 1.5) + offset * vw;
+      for (std::size_t b = 0; b < d.grid.size(); ++b)
+        if (plain.region[b] == kRising) c.alpha_U[3 * b] += c.alpha[b] * e;
+      cases.push_back(c);
+    }
+    return compare_runs(d, cases);
+  };
+  const Comparison converging = series(0.0);
+  ASSERT_EQ(converging.mesh_series.size(), 1u);
+  const MeshSeries& s = converging.mesh_series[0];
+  EXPECT_EQ(converging.cases[s.cases[0]].name, "level-2.000000");
+  EXPECT_DOUBLE_EQ(s.ratio, 2.0);
+  const auto rising = s.significant_by_region.at("rising");
+  ASSERT_GT(rising.second, 10u);
+  EXPECT_EQ(rising.first, 0u);
+  EXPECT_EQ(s.significant_by_class.at("all").first, 0u);
+  for (std::size_t b = 0; b < d.grid.size(); ++b)
+    if (plain.region[b] == kRising && s.significant[b] >= 0) {
+      EXPECT_NEAR(s.bin_x[b].observed_order, 1.5, 1e-9) << b;
+      EXPECT_NEAR(s.gci_velocity[b], 1.25 * 0.2 * std::pow(0.5, 1.5), 1e-9) << b;
+    }
+  EXPECT_EQ(s.measures.at("angle_deg").convergence, "unchanged");
+
+  const Comparison offset = series(0.3);
+  const MeshSeries& o = offset.mesh_series.at(0);
+  EXPECT_EQ(o.significant_by_region.at("rising").first, o.significant_by_region.at("rising").second);
+  EXPECT_EQ(o.significant_by_region.at("flowing").first, 0u);
+  d.v_err.assign(d.v.size(), 0.5 * vw);  // a DEM too noisy to tell
+  EXPECT_EQ(series(0.3).mesh_series.at(0).significant_by_region.at("rising").first, 0u);
+
+  std::vector<ContinuumCells> same(2, continuum_from(d));
+  same[0].cells_per_bead = same[1].cells_per_bead = 1.0, same[1].name = "twin";
+  const Comparison none = compare_runs(d, same);
+  EXPECT_TRUE(none.mesh_series.empty());
+  ASSERT_EQ(none.mesh_notes.size(), 1u);
+  EXPECT_NE(none.mesh_notes[0].find("not refined by one ratio"), std::string::npos) << none.mesh_notes[0];
+}
