@@ -148,6 +148,39 @@ def centre_line(f, cases, vw, out):
     plt.close(fig)
 
 
+def mesh_bands(f, metrics, out):
+    """Per drum given on several meshes: its finest mesh's error against I beside the mesh band (GCI)
+    and the DEM's statistical error of each bin; the bins beyond both filled."""
+    series = metrics.get("mesh_series", [])
+    if not series:
+        return False
+    fig, axes = plt.subplots(1, len(series), figsize=(5.6 * len(series), 4.2), squeeze=False)
+    I = f["dem/I"][:]
+    for ax, s in zip(axes[0], series):
+        fine = s["cases"][0]
+        g = f[f"mesh_series/{fine}"]
+        e, gci, dem, sig = f[f"cases/{fine}/error"][:], g["gci_velocity"][:], g["dem_error"][:], g["significant"][:]
+        ok = (sig >= 0) & (I > 0)
+        ax.scatter(I[ok], gci[ok], marker="_", color="0.45", s=40, label="mesh band (GCI)")
+        if np.isfinite(dem[ok]).any():
+            ax.scatter(I[ok], dem[ok], marker="_", color="tab:blue", s=40, label="DEM's statistical error |v_err|")
+        yes, no = ok & (sig == 1), ok & (sig == 0)
+        ax.scatter(I[yes], e[yes], color="tab:red", s=14, zorder=3, label=f"significant ({yes.sum()})")
+        ax.scatter(I[no], e[no], facecolors="none", edgecolors="k", s=14, zorder=3, label=f"within the bands ({no.sum()})")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        top = np.nanmax(e[ok]) if ok.any() else 1.0
+        ax.set_ylim(1e-4, 3 * top)  # a band far above every error (no convergence there) is cut
+        ax.set_xlabel("I (DEM)")
+        ax.set_ylabel("|U − v| / ΩR (finest mesh); bands")
+        ax.set_title(f"{fine}: meshes {', '.join(s['cases'])} (ratio {s['ratio']:g})", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "mesh_bands.png"), dpi=110)
+    plt.close(fig)
+    return True
+
+
 def table(rows, header):
     h = "".join(f"<th>{html.escape(c)}</th>" for c in header)
     b = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows)
@@ -181,6 +214,37 @@ def write_html(metrics, out):
         for law, fr in c["illposed_fraction"].items():
             ill.append([html.escape(c["name"]), html.escape(law), fmt(fr["dem_bed"] and 100 * fr["dem_bed"], ".1f"),
                         fmt(fr["continuum_bed_unregularised"] and 100 * fr["continuum_bed_unregularised"], ".1f")])
+    mesh_rows, count_rows = [], []
+    scale = {"angle_deg": (1, "°"), "surface_velocity": (1 / vw, " ΩR"), "layer_thickness": (1000, " mm"),
+             "equilibrium_depth": (1000, " mm")}
+    for sr in metrics.get("mesh_series", []):
+        for name, u in sr["measures"].items():
+            k, unit = scale[name]
+            mesh_rows.append([html.escape(sr["cases"][0]), html.escape(name),
+                              f"{fmt(u['fine'] and k * u['fine'], '.4g')} ± {fmt(u['gci'] and k * u['gci'], '.2g')}{unit}",
+                              fmt(u["extrapolated"] and k * u["extrapolated"], ".4g"), fmt(u["order"], ".3g"),
+                              html.escape(u["convergence"]), fmt(u["safety_factor"], ".3g")])
+        v = sr["velocity"]
+        count_rows.append([html.escape(sr["cases"][0])] + [
+            f"{v['by_class'][c]['significant']} / {v['by_class'][c]['compared']}" if c in v["by_class"] else "—"
+            for c in ("all", "wellposed", "illposed_unregularised", "regularised")] + [
+            f"{v['by_region'][r]['significant']} / {v['by_region'][r]['compared']}" if r in v["by_region"] else "—"
+            for r in ("flowing", "rising", "creeping")])
+    mesh_html = ""
+    if mesh_rows:
+        mesh_html = f"""<h2>Mesh uncertainty</h2>
+<p>Drums given on two or three meshes: the finest mesh's drum measures with Roache's grid convergence index
+(Richardson extrapolation; order observed from three levels up to 2, safety factor 1.25; or assumed 1 with two
+levels or non-monotone ones, 3), and the bins whose difference from the DEM exceeds both the mesh band and the
+DEM's statistical error (significant / compared).</p>
+{table(mesh_rows, ["drum (finest)", "measure", "finest ± GCI", "extrapolated", "order", "convergence", "F_s"])}
+{table(count_rows, ["drum (finest)", "all", "well-posed", "ill-posed, unregularised", "regularised", "flowing",
+                    "rising", "creeping"])}
+<img src="mesh_bands.png">
+"""
+        notes = metrics.get("mesh_notes", [])
+        if notes:
+            mesh_html += "<p>No mesh uncertainty: " + html.escape("; ".join(notes)) + "</p>"
     page = f"""<!doctype html><html><head><meta charset="utf-8"><title>DEM against continuum: {html.escape(dem['run'])}</title>
 <style>body{{font-family:sans-serif;max-width:1200px;margin:auto}} table{{border-collapse:collapse;margin:1em 0}}
 td,th{{border:1px solid #bbb;padding:3px 8px;font-size:90%}} img{{max-width:100%}}</style></head><body>
@@ -206,6 +270,7 @@ the creeping zone's bins): does it creep as fast as the DEM?</p>
 is active (the cap makes the material Newtonian there, hence well-posed).</p>
 {table(ill, ["case", "law (its coefficients)", "DEM bed [%]", "continuum bed, unregularised [%]"])}
 <img src="wellposedness_maps.png">
+{mesh_html}
 <p>Numbers: <a href="metrics.json">metrics.json</a>; per-bin table: <a href="compare.h5">compare.h5</a>.</p>
 </body></html>
 """
@@ -230,6 +295,7 @@ def main():
         wellposedness_maps(f, cases, R, xe, ye, out)
         error_against_I(f, cases, metrics, out)
         centre_line(f, cases, vw, out)
+        mesh_bands(f, metrics, out)
     write_html(metrics, out)
     print(f"written: {out}/compare.html", file=sys.stderr)
 
