@@ -13,8 +13,7 @@ TEST(MuI, JopLiteratureWellPosedWindow) {
   const Window w = wellposed_window(JopLaw::literature());
   EXPECT_NEAR(w.low, 0.0194, 0.0005);
   EXPECT_NEAR(w.high, 0.852, 0.005);
-  EXPECT_GT(wellposedness(JopLaw::literature(), 0.1), 0.0 - 1e9);  // finite
-  EXPECT_LT(wellposedness(JopLaw::literature(), 0.1), 0.0);         // inside: well-posed
+  EXPECT_NEAR(wellposedness(JopLaw::literature(), 0.1), -0.2189, 1e-4);  // inside: well-posed (docs/stability.md)
   EXPECT_GT(wellposedness(JopLaw::literature(), 1e-3), 0.0);        // creeping: ill-posed
   EXPECT_GT(wellposedness(JopLaw::literature(), 5.0), 0.0);         // fast: ill-posed
 }
