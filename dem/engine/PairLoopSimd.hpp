@@ -89,8 +89,8 @@ RHEODRUM_SIMD __attribute__((noinline)) std::int64_t contacts_in_block(
 
 // The pairs of particles i0 .. i1 (as the skipping loop's): first which touch (about a third),
 // packed in pair order into the slots from the first pair on; then the law over those alone,
-// in blocks. (Evaluating every listed pair with selects spent two thirds of the law's time on
-// pairs that do not touch.) The springs go back to their pairs at the end. Its results differ from the skipping loop's
+// in blocks, so that the law is evaluated on touching pairs only (bench/README.md has what
+// evaluating every listed pair with selects cost). The springs go back to their pairs at the end. Its results differ from the skipping loop's
 // in the last bits (fused multiply-adds); on one machine every run, at any thread count,
 // takes the same loop.
 template <class Evaluator>

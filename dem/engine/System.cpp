@@ -137,7 +137,7 @@ void System::step_once(AfterForces after) {
   // First half kick and drift; on the way, whether a particle moved beyond half the skin since
   // the list was built and whether anything became non-finite (caught before it reaches the
   // neighbour list). Most steps keep the list: their forces follow in the same parallel region
-  // (a region costs the threads of this machine a few microseconds to start).
+  // (one region a step, not two: its start-up cost is measured in bench/README.md).
   DriftInput in{dt, half_dt_m, half_dt_I, lz, nl_.half_skin2()};
   if (kick_pending_) {
     in.pending_force = pair_buf_.particle_force.data();

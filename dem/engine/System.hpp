@@ -75,9 +75,9 @@ class System {
   // One velocity-Verlet step. Throws BlowUpError.
   void step() { advance(1); }
   // `steps` steps, the state complete at the end. Between two of them, the second half kick
-  // waits for the next step's drift, which does it in the same pass over the beads (the gather
-  // pass it saves was a tenth of a step). Throws BlowUpError, after which the state is not
-  // one to continue from.
+  // waits for the next step's drift, which does it in the same pass over the beads (one gather
+  // pass an advance, not one a step; bench/README.md). Throws BlowUpError, after which the state
+  // is not one to continue from.
   void advance(std::int64_t steps);
 
   std::vector<ContactRecord> contacts() const;
