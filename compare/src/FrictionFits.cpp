@@ -20,7 +20,8 @@ FitModel law_model(std::vector<double> start) {
   std::vector<std::string> names;
   for (std::size_t k = 0; k < Law::coefficients; ++k) names.push_back(Law::coefficient(k));
   return {Law::name(), names, std::move(start), [](double I, const double* p) { return Law::from(p).mu(I); },
-          [](double I, const double* p, double* g) { Law::from(p).gradient(I, g); }};
+          [](double I, const double* p, double* g) { Law::from(p).gradient(I, g); },
+          [](double f, double* p) { Law::scale_stress(f, p); }};
 }
 }  // namespace
 
@@ -139,7 +140,8 @@ FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, Fi
   if (weight == FitWeight::Error)
     w_mu = inverse_variance(r.sample.mu_err, "mu", path), w_phi = inverse_variance(r.sample.phi_err, "phi", path);
   // μ and its error in the standard norm; the weights 1/err² scale alike, so the fit is the same
-  // problem scaled (its coefficients of μ × √2, I₀ unchanged), solved as such.
+  // problem scaled (its coefficients of μ × √2, I₀ unchanged), solved as such from SPEC's optimum
+  // scaled; a law SPEC's norm cannot determine the other cannot either.
   const double f = stress_norm_factor(StressNorm::Standard);
   std::vector<double> mu_standard, w_standard = w_mu;
   for (double m : r.sample.mu) mu_standard.push_back(f * m);
@@ -147,7 +149,14 @@ FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, Fi
     for (double& w : w_standard) w /= f * f;
   for (const FitModel& m : {jop_model(), da_cruz_model(), log_linear_model()}) {
     r.laws.push_back(fit_law(m, r.sample.I, r.sample.mu, w_mu));
-    r.laws_standard.push_back(fit_law(m, r.sample.I, mu_standard, w_standard));
+    if (!r.laws.back().ok()) {
+      r.laws_standard.push_back(r.laws.back());
+      continue;
+    }
+    FitModel scaled = m;
+    scaled.start = r.laws.back().result.value;
+    m.scale_stress(f, scaled.start.data());
+    r.laws_standard.push_back(fit_law(scaled, r.sample.I, mu_standard, w_standard));
   }
   r.phi = fit_law(phi_model(), r.sample.I, r.sample.phi, w_phi);
   return r;

@@ -38,6 +38,8 @@ struct FitModel {
   // f(x, p) and its gradient with respect to p (size k).
   std::function<double(double, const double*)> value;
   std::function<void(double, const double*, double*)> gradient;
+  // For a friction law: its coefficients for μ in a stress norm f times larger (empty otherwise).
+  std::function<void(double, double*)> scale_stress = {};
 };
 
 // Weights w_i ≥ 0 multiply the squared residuals (empty: unweighted). Throws FitNotConverged when

@@ -29,6 +29,8 @@ struct JopLaw {
     JopLaw l = {c[0], c[1], c[2]};
     return l;
   }
+  // The coefficients of the same law for μ in a stress norm f times larger (μ → f μ).
+  static void scale_stress(double f, double* c) { c[0] *= f, c[1] *= f; }
   double mu(double I) const { return mu1 + (mu2 - mu1) / (I0 / I + 1.0); }
   double dmu_dI(double I) const { return (mu2 - mu1) * I0 / ((I0 + I) * (I0 + I)); }
   // The inverse: 0 at μ ≤ μ₁, infinite at μ ≥ μ₂ (no flow rate gives it).
@@ -62,6 +64,7 @@ struct DaCruzLaw {
     DaCruzLaw l = {c[0], c[1]};
     return l;
   }
+  static void scale_stress(double f, double* c) { c[0] *= f, c[1] *= f; }
   double mu(double I) const { return mu_min + b * I; }
   double dmu_dI(double) const { return b; }
   void gradient(double I, double g[2]) const {
@@ -87,6 +90,7 @@ struct LogLinearLaw {
     LogLinearLaw l = {v[0], v[1], v[2]};
     return l;
   }
+  static void scale_stress(double f, double* v) { v[0] *= f, v[1] *= f, v[2] *= f; }
   double mu(double I) const { return c + d * std::log(I) + e * I; }
   double dmu_dI(double I) const { return d / I + e; }
   void gradient(double I, double g[3]) const {
