@@ -46,6 +46,19 @@ struct GranularMaterial {
   muI::NonlocalFluidityLaw fluidity = {};
 };
 
+// A run-time law as MuILaws.hpp's templates take one (μ and μ'; ν = I μ'/μ).
+struct RuntimeLawView {
+  const RuntimeLaw& law;
+  double mu(double I) const { return law.mu(I); }
+  double dmu_dI(double I) const { return law.nu(I) * law.mu(I) / I; }
+};
+
+// The non-local fluidity on a file's JopMuICoeffs (μs = μ₁, μ₂, I₀) with amplitude A.
+muI::NonlocalFluidityLaw nonlocal_on_jop(const Coefficients& jop, double A) {
+  const muI::NonlocalFluidityLaw ngf = {jop.at("mu1"), jop.at("mu2"), jop.at("I0"), A};
+  return ngf;
+}
+
 // The frozen state of the material at (I, p): δτ = 2η δD + 2D₀ (η_p δp + η_γ δ|γ̇|), so
 // a = |γ̇| η_p and b = |γ̇| η_γ; a regularisation that makes the material Newtonian zeroes both.
 // For the non-local fluidity, the state a wave of wavenumber k sees (δg eliminated; k = 0: its
@@ -61,9 +74,9 @@ muI::FrozenState frozen(const GranularMaterial& m, double I, double p, double k 
     const double Im = m.gamma_dot_min * m.d * std::sqrt(m.rho_p / p), mu = m.law.mu(Im), nu = m.law.nu(Im);
     return {m.rho, mu * p / m.gamma_dot_min, gd / m.gamma_dot_min * mu * (1 - 0.5 * nu), 0.0};
   }
-  const double mu = m.law.mu(I), nu = m.law.nu(I), eta = mu * p / gd;
-  if (m.regularisation == "viscosityCap" && eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
-  return {m.rho, eta, mu * (1 - 0.5 * nu), eta * (nu - 1)};
+  const muI::FrozenState s = muI::frozen_state(RuntimeLawView{m.law}, I, p, m.rho, m.rho_p, m.d);
+  if (m.regularisation == "viscosityCap" && s.eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
+  return s;
 }
 
 GranularMaterial material(const std::string& law, const std::string& file, const std::string& reg, double nu_max,
@@ -117,7 +130,7 @@ int dispersion(const std::string& file, double I, double p, double A, const std:
     const auto it = laws.find("JopMuI");
     if (it == laws.end()) throw std::runtime_error(file + ": no JopMuICoeffs (the non-local law is built on them)");
     GranularMaterial jop{make_law("JopMuI", it->second)};
-    const muI::NonlocalFluidityLaw ngf = {it->second.at("mu1"), it->second.at("mu2"), it->second.at("I0"), A};
+    const muI::NonlocalFluidityLaw ngf = nonlocal_on_jop(it->second, A);
     const muI::FrozenState local = frozen(jop, I, p);
     std::string table = "k_d\tk_per_m\tgrowth_JopMuI\tgrowth_nonlocalFluidity\n";
     for (int e = 0; e <= 80; ++e) {
@@ -371,7 +384,7 @@ int main(int argc, char** argv) {
       // The non-local fluidity on the law's Jop coefficients, δg an unknown of the eigenproblem.
       const auto laws = read_coefficient_file(coeffs);
       const auto& c = laws.at("JopMuI");
-      const muI::NonlocalFluidityLaw ngf = {c.at("mu1"), c.at("mu2"), c.at("I0"), nonlocal_A};
+      const muI::NonlocalFluidityLaw ngf = nonlocal_on_jop(c, nonlocal_A);
       const muI::NonlocalFrozenState s = muI::nonlocal_linearisation(ngf, I, p, m.rho, m.rho_p, m.d);
       const double L = box * m.d;
       std::printf("nonlocalFluidity on JopMuI's coefficients, A = %g, at I = %g, p = %g Pa: xi = %.3g d\n", nonlocal_A, I,
