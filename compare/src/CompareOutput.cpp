@@ -78,10 +78,9 @@ string counts_json(const std::map<string, std::pair<std::size_t, std::size_t>>& 
 
 // A drum measure by its name in MeshSeries::measures.
 double measure_value(const DrumMetrics& m, const string& name) {
-  if (name == "angle_deg") return m.angle_deg;
-  if (name == "surface_velocity") return m.surface_velocity;
-  if (name == "layer_thickness") return m.layer_thickness;
-  return m.equilibrium_depth;
+  for (const auto& [n, field] : drum_measures())
+    if (n == name) return m.*field;
+  return NAN;
 }
 
 string mesh_series_json(const Comparison& c) {

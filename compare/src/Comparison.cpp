@@ -209,10 +209,10 @@ void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, c
     s.cases = members;
     for (std::size_t k : members) s.cells_per_bead.push_back(cases[k].cells_per_bead);
     s.ratio = s.cells_per_bead[0] / s.cells_per_bead[1];
-    bool equal_cells = !(s.ratio > 1 + 1e-9);
+    bool one_ratio = s.ratio > 1 + 1e-9;
     for (std::size_t k = 2; k < members.size(); ++k)
-      equal_cells = equal_cells || std::fabs(s.cells_per_bead[k - 1] / s.cells_per_bead[k] / s.ratio - 1) > 1e-6;
-    if (equal_cells) {
+      one_ratio = one_ratio && std::fabs(s.cells_per_bead[k - 1] / s.cells_per_bead[k] / s.ratio - 1) <= 1e-6;
+    if (!one_ratio) {
       c.mesh_notes.push_back(names + ": the meshes are not refined by one ratio (cellsPerBead), so no mesh uncertainty");
       continue;
     }
@@ -241,15 +241,11 @@ void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, c
       if (fine.posedness_dem[b] >= 0) count(s.significant_by_class, posedness_name(fine.posedness_dem[b]));
       if (c.region[b] >= 0) count(s.significant_by_region, region_name(c.region[b]));
     }
-    const auto measure = [&](const char* name, double DrumMetrics::*field) {
+    for (const auto& [name, field] : drum_measures()) {
       std::vector<double> f;
       for (std::size_t k : members) f.push_back(c.cases[k].metrics.*field);
       s.measures[name] = mesh_uncertainty(f, s.ratio, o);
-    };
-    measure("angle_deg", &DrumMetrics::angle_deg);
-    measure("surface_velocity", &DrumMetrics::surface_velocity);
-    measure("layer_thickness", &DrumMetrics::layer_thickness);
-    measure("equilibrium_depth", &DrumMetrics::equilibrium_depth);
+    }
     c.mesh_series.push_back(std::move(s));
   }
 }

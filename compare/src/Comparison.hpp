@@ -83,6 +83,14 @@ struct CaseComparison {
 // mesh uncertainty of its finest mesh (MeshUncertainty.hpp) per bin and per drum measure, and
 // where its difference from the DEM is significant: beyond both the mesh band and the DEM's
 // statistical error (SPEC §7).
+// The drum measures a mesh series gives an uncertainty, by name.
+inline const std::vector<std::pair<std::string, double DrumMetrics::*>>& drum_measures() {
+  static const std::vector<std::pair<std::string, double DrumMetrics::*>> m = {
+      {"angle_deg", &DrumMetrics::angle_deg}, {"surface_velocity", &DrumMetrics::surface_velocity},
+      {"layer_thickness", &DrumMetrics::layer_thickness}, {"equilibrium_depth", &DrumMetrics::equilibrium_depth}};
+  return m;
+}
+
 struct MeshSeries {
   std::vector<std::size_t> cases;  // into Comparison::cases, finest first
   std::vector<double> cells_per_bead;
@@ -92,7 +100,7 @@ struct MeshSeries {
   std::vector<double> gci_velocity, dem_error;
   std::vector<int> significant;    // 1: |U − v| exceeds both; 0: not; -1: not compared on every level
   std::vector<MeshUncertainty> bin_x, bin_y;  // per bin, the velocity components' (for the bands)
-  std::map<std::string, MeshUncertainty> measures;  // angle_deg, surface_velocity, layer_thickness, equilibrium_depth
+  std::map<std::string, MeshUncertainty> measures;  // by drum_measures()' names
   // Significant bins per class (posedness on the DEM's I, of the finest case) and per region:
   // {significant, compared}.
   std::map<std::string, std::pair<std::size_t, std::size_t>> significant_by_class, significant_by_region;

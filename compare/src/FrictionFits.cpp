@@ -129,6 +129,9 @@ std::vector<double> inverse_variance(const std::vector<double>& err, const std::
 }  // namespace
 
 const char* stress_norm_name(StressNorm n) { return n == StressNorm::Jop ? "jop" : "standard"; }
+const char* stress_norm_definition(StressNorm n) {
+  return n == StressNorm::Jop ? "|tau|_J = sqrt(tau:tau/2), SPEC's" : "|tau| = sqrt(tau:tau) = sqrt(2) |tau|_J";
+}
 
 FitReport fit_dem_fields(const std::string& path, const SampleFilter& filter, FitWeight weight, StressNorm norm) {
   FitReport r;
@@ -207,7 +210,7 @@ std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weigh
   o << "],\n  \"bins\": " << r.sample.I.size() << ",\n  \"I_range\": [" << num(f.I_min) << ", "
     << (std::isinf(f.I_max) ? std::string("null") : num(f.I_max)) << "],\n  \"weighted\": " << (weight != FitWeight::None ? "true" : "false") << ", \"weight\": \""
     << fit_weight_name(weight) << "\"";
-  const StressNorm other = r.norm == StressNorm::Jop ? StressNorm::Standard : StressNorm::Jop;
+  const StressNorm other = other_stress_norm(r.norm);
   const auto laws = [&](const std::vector<LawFit>& fits, const char* indent) {
     o << "{\n";
     for (std::size_t k = 0; k < fits.size(); ++k) {
@@ -217,9 +220,11 @@ std::string fits_json(const FitReport& r, const SampleFilter& f, FitWeight weigh
     }
     o << indent << "}";
   };
-  o << ",\n  \"stress_norm\": \"" << stress_norm_name(r.norm) << "\", \"laws\": ";
+  o << ",\n  \"stress_norm\": \"" << stress_norm_name(r.norm) << "\", \"stress_norm_definition\": "
+    << json_string(stress_norm_definition(r.norm)) << ", \"laws\": ";
   laws(r.laws_in(r.norm), "  ");
-  o << ",\n  \"other_norm\": {\"stress_norm\": \"" << stress_norm_name(other) << "\", \"laws\": ";
+  o << ",\n  \"other_norm\": {\"stress_norm\": \"" << stress_norm_name(other) << "\", \"stress_norm_definition\": "
+    << json_string(stress_norm_definition(other)) << ", \"laws\": ";
   laws(r.laws_in(other), "  ");
   o << "},\n  \"phi\": ";
   json_fit(o, r.phi, r.sample);
@@ -246,13 +251,13 @@ std::string fits_table(const FitReport& r) {
       o << buf;
     }
   };
-  const StressNorm other = r.norm == StressNorm::Jop ? StressNorm::Standard : StressNorm::Jop;
-  o << "mu = |tau|/p with the " << stress_norm_name(r.norm) << " stress norm"
-    << (r.norm == StressNorm::Jop ? " (SPEC's, sqrt(tau:tau/2))" : " (sqrt(tau:tau))") << ":\n" << header;
+  const StressNorm other = other_stress_norm(r.norm);
+  o << "mu = |tau|/p with the " << stress_norm_name(r.norm) << " stress norm (" << stress_norm_definition(r.norm)
+    << "):\n" << header;
   for (const auto& l : r.laws_in(r.norm)) rows(l);
   rows(r.phi);
-  o << "the same in the " << stress_norm_name(other) << " stress norm"
-    << (other == StressNorm::Jop ? " (SPEC's, sqrt(tau:tau/2))" : " (sqrt(tau:tau) = sqrt(2) x SPEC's)") << ":\n" << header;
+  o << "the same in the " << stress_norm_name(other) << " stress norm (" << stress_norm_definition(other) << "):\n"
+    << header;
   for (const auto& l : r.laws_in(other)) rows(l);
   return o.str();
 }

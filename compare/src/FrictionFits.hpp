@@ -37,6 +37,8 @@ struct LawFit {
 // the continuum's; or the standard sqrt(τ:τ) = √2 |τ|_J, as papers also write it.
 enum class StressNorm { Jop, Standard };
 const char* stress_norm_name(StressNorm n);
+const char* stress_norm_definition(StressNorm n);  // for tables and figures
+inline StressNorm other_stress_norm(StressNorm n) { return n == StressNorm::Jop ? StressNorm::Standard : StressNorm::Jop; }
 inline double stress_norm_factor(StressNorm n) { return n == StressNorm::Standard ? std::sqrt(2.0) : 1.0; }
 
 struct FitReport {

@@ -36,33 +36,22 @@ inline MeshUncertainty mesh_uncertainty(const std::vector<double>& f, double r, 
   for (double v : f)
     if (!std::isfinite(v)) return u;
   const double e21 = f[1] - f[0];
-  const auto two_level = [&](const std::string& why) {
-    u.convergence = why;
-    u.order = o.assumed_order;
-    u.safety = 3.0;
-    const double rp = std::pow(r, u.order);
-    u.extrapolated = f[0] + (f[0] - f[1]) / (rp - 1);
-    u.gci = u.safety * std::fabs(e21) / (rp - 1);
-    return u;
-  };
-  if (f.size() == 2) return two_level("two levels");
-  const double e32 = f[2] - f[1];
-  if (e21 == 0 && e32 == 0) {
-    u.convergence = "unchanged", u.observed_order = NAN, u.order = o.formal_order, u.safety = 1.25;
-    u.extrapolated = f[0], u.gci = 0;
+  const double e32 = f.size() == 3 ? f[2] - f[1] : NAN;
+  if (f.size() == 3 && e21 == 0 && e32 == 0) {
+    u.convergence = "unchanged", u.order = o.formal_order, u.safety = 1.25, u.extrapolated = f[0], u.gci = 0;
     return u;
   }
-  u.observed_order = std::log(std::fabs(e32 / e21)) / std::log(r);
-  const double ratio = e21 / e32;  // in (0, 1): monotone convergence
-  if (!(ratio > 0 && ratio < 1) || !std::isfinite(u.observed_order)) {
-    const double p = u.observed_order;
-    two_level(ratio < 0 ? "oscillatory" : "divergent");
-    u.observed_order = p;
-    return u;
+  if (f.size() == 3) {
+    u.observed_order = std::log(std::fabs(e32 / e21)) / std::log(r);
+    const double ratio = e21 / e32;  // in (0, 1): monotone convergence
+    const bool monotone = ratio > 0 && ratio < 1 && std::isfinite(u.observed_order);
+    u.convergence = monotone ? "monotone" : ratio < 0 ? "oscillatory" : "divergent";
+  } else {
+    u.convergence = "two levels";
   }
-  u.convergence = "monotone";
-  u.order = std::min(u.observed_order, o.formal_order);
-  u.safety = 1.25;
+  const bool observed = u.convergence == "monotone";
+  u.order = observed ? std::min(u.observed_order, o.formal_order) : o.assumed_order;
+  u.safety = observed ? 1.25 : 3.0;
   const double rp = std::pow(r, u.order);
   u.extrapolated = f[0] + (f[0] - f[1]) / (rp - 1);
   u.gci = u.safety * std::fabs(e21) / (rp - 1);

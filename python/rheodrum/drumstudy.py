@@ -6,15 +6,18 @@ import shutil
 import subprocess
 import time
 
+from rheodrum.foam_case import write_atomic
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 
 
 def set_entry(path, key, value):
+    """Set `key value;` in a dictionary we generate (drumProperties), appending it if absent."""
     text = open(path, encoding="utf-8").read()
     new, n = re.subn(rf"^(\s*{re.escape(key)}\s+)[^;]*;", rf"\g<1>{value};", text, flags=re.M)
     if n == 0:
         new = text.rstrip("\n") + f"\n{key} {value};\n"
-    open(path, "w", encoding="utf-8").write(new)
+    write_atomic(path, new)
 
 
 def prepare(case, work, law, level, coefficients, sets):

@@ -155,7 +155,7 @@ TEST(Fits, TheStandardStressNormIsSqrtTwoTimesSpecs) {
     EXPECT_NEAR(st.result.rmse / j.result.rmse, std::sqrt(2.0), 1e-6) << j.model.name;
   }
   const std::string json = fits_json(standard, {}, FitWeight::None);
-  EXPECT_NE(json.find("\"stress_norm\": \"standard\", \"laws\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"stress_norm\": \"standard\", \"stress_norm_definition\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"other_norm\": {\"stress_norm\": \"jop\""), std::string::npos) << json;
   EXPECT_EQ(openfoam_fragment(standard), openfoam_fragment(spec));
   EXPECT_NE(fits_table(standard).find("standard stress norm"), std::string::npos);
