@@ -61,22 +61,21 @@ muI::NonlocalFluidityLaw nonlocal_on_jop(const Coefficients& jop, double A) {
 
 // The frozen state of the material at (I, p): δτ = 2η δD + 2D₀ (η_p δp + η_γ δ|γ̇|), so
 // a = |γ̇| η_p and b = |γ̇| η_γ; a regularisation that makes the material Newtonian zeroes both.
-// For the non-local fluidity, the state a wave of wavenumber k sees (δg eliminated; k = 0: its
-// local limit), capped as the local laws are.
-muI::FrozenState frozen(const GranularMaterial& m, double I, double p, double k = 0) {
+// The cap makes the material Newtonian where it is active.
+muI::FrozenState capped(const GranularMaterial& m, const muI::FrozenState& s) {
+  if (m.regularisation == "viscosityCap" && s.eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
+  return s;
+}
+
+// For the non-local fluidity, its local limit (the waves' states: WaveStates).
+muI::FrozenState frozen(const GranularMaterial& m, double I, double p) {
   const double gd = I * std::sqrt(p / m.rho_p) / m.d;
-  if (m.nonlocal) {
-    const muI::FrozenState s = muI::nonlocal_frozen_state(m.fluidity, I, p, m.rho, m.rho_p, m.d, k);
-    if (m.regularisation == "viscosityCap" && s.eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
-    return s;
-  }
+  if (m.nonlocal) return capped(m, muI::nonlocal_frozen_state(m.fluidity, I, p, m.rho, m.rho_p, m.d, 0.0));
   if (m.regularisation == "minStrainRate" && gd < m.gamma_dot_min) {
     const double Im = m.gamma_dot_min * m.d * std::sqrt(m.rho_p / p), mu = m.law.mu(Im), nu = m.law.nu(Im);
     return {m.rho, mu * p / m.gamma_dot_min, gd / m.gamma_dot_min * mu * (1 - 0.5 * nu), 0.0};
   }
-  const muI::FrozenState s = muI::frozen_state(RuntimeLawView{m.law}, I, p, m.rho, m.rho_p, m.d);
-  if (m.regularisation == "viscosityCap" && s.eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
-  return s;
+  return capped(m, muI::frozen_state(RuntimeLawView{m.law}, I, p, m.rho, m.rho_p, m.d));
 }
 
 GranularMaterial material(const std::string& law, const std::string& file, const std::string& reg, double nu_max,
@@ -101,17 +100,31 @@ double fluidity_wavenumber(double kx, double ky, double h, muI::ViscosityStencil
   return std::hypot(2.0 / h * std::sin(0.5 * kx * h), 2.0 / h * std::sin(0.5 * ky * h));
 }
 
-// A wave's rates in simple shear: semi-discrete, and through a step.
-double wave_rate(const GranularMaterial& m, double I, double p, double kx, double ky, double h,
-                 muI::ViscosityStencil stencil) {
-  const muI::FrozenState s = frozen(m, I, p, fluidity_wavenumber(kx, ky, h, stencil));
-  return muI::collocated_growth_rate(s, 0.0, 1.0, kx, ky, h, stencil);
-}
-double wave_step_rate(const GranularMaterial& m, double I, double p, double kx, double ky, double h,
-                      muI::ViscosityStencil stencil, const muI::TimeStepping& ts) {
-  const muI::FrozenState s = frozen(m, I, p, fluidity_wavenumber(kx, ky, h, stencil));
-  return muI::collocated_step_rate(s, 0.0, 1.0, kx, ky, h, stencil, ts);
-}
+// The frozen states the waves of one state (I, p) of a material see, worked out once: a local
+// law's one state; the non-local fluidity's linearisation, δg eliminated per wave at the symbol
+// of the fluidity's Laplacian. A wave's rates in simple shear: semi-discrete, and through a step.
+class WaveStates {
+ public:
+  WaveStates(const GranularMaterial& m, double I, double p) : m_(m), local_(frozen(m, I, p)) {
+    if (m.nonlocal) linearised_ = muI::nonlocal_linearisation(m.fluidity, I, p, m.rho, m.rho_p, m.d);
+  }
+  const muI::FrozenState& local() const { return local_; }  // a non-local law's: its local limit
+  muI::FrozenState at(double kx, double ky, double h, muI::ViscosityStencil stencil) const {
+    if (!m_.nonlocal) return local_;
+    return capped(m_, muI::eliminate_fluidity(linearised_, fluidity_wavenumber(kx, ky, h, stencil)));
+  }
+  double rate(double kx, double ky, double h, muI::ViscosityStencil stencil) const {
+    return muI::collocated_growth_rate(at(kx, ky, h, stencil), 0.0, 1.0, kx, ky, h, stencil);
+  }
+  double step_rate(double kx, double ky, double h, muI::ViscosityStencil stencil, const muI::TimeStepping& ts) const {
+    return muI::collocated_step_rate(at(kx, ky, h, stencil), 0.0, 1.0, kx, ky, h, stencil, ts);
+  }
+
+ private:
+  const GranularMaterial& m_;
+  muI::FrozenState local_;
+  muI::NonlocalFrozenState linearised_ = {};
+};
 
 // A text file written whole, then renamed into place.
 void write_text_file(const std::string& out, const std::string& text) {
@@ -160,15 +173,14 @@ struct ShearWave {
 
 // The fastest wave of a periodic N × N box of side L in simple shear (k and −k are one wave: m ≥ 0),
 // for one stencil; its semi-discrete rate in *rate.
-ShearWave fastest_lattice_wave(const GranularMaterial& m, double I, double p, int N, double L,
-                               muI::ViscosityStencil stencil, double* rate) {
+ShearWave fastest_lattice_wave(const WaveStates& w, int N, double L, muI::ViscosityStencil stencil, double* rate) {
   const double two_pi = 2.0 * 3.14159265358979323846, h = L / N;
   double best = -1e300;
   ShearWave arg = {0, 1};
   for (int mx = 0; mx <= N / 2; ++mx)
     for (int my = -N / 2 + 1; my <= N / 2; ++my) {
       if (mx == 0 && my <= 0) continue;
-      const double r = wave_rate(m, I, p, two_pi * mx / L, two_pi * my / L, h, stencil);
+      const double r = w.rate(two_pi * mx / L, two_pi * my / L, h, stencil);
       if (r > best) best = r, arg = ShearWave{mx, my};
     }
   *rate = best;
@@ -191,10 +203,11 @@ int cells(const GranularMaterial& m, const std::string& in, int N, muI::Viscosit
     if (std::sscanf(line.c_str(), "%lf %lf %lf", &I, &p, &h) != 3 || !(I > 0 && p > 0 && h > 0))
       throw std::runtime_error(in + ":" + std::to_string(row) + ": expected three positive numbers I p h, got '" + line + "'");
     double semi = 0;
-    const ShearWave w = fastest_lattice_wave(m, I, p, N, N * h, stencil, &semi);
+    const WaveStates states(m, I, p);
+    const ShearWave w = fastest_lattice_wave(states, N, N * h, stencil, &semi);
     const double two_pi = 2.0 * 3.14159265358979323846, L = N * h;
     const muI::TimeStepping ts = {dt, outer};
-    const double step = dt > 0 ? wave_step_rate(m, I, p, two_pi * w.m / L, two_pi * w.n / L, h, stencil, ts) : semi;
+    const double step = dt > 0 ? states.step_rate(two_pi * w.m / L, two_pi * w.n / L, h, stencil, ts) : semi;
     char buf[256];
     std::snprintf(buf, sizeof buf, "%.9g\t%.9g\t%.9g\t%.6g\t%.9g\t%.9g\t%d\t%d\n", I, p, h, m.law.wellposedness(I), semi,
                   step, w.m, w.n);
@@ -204,7 +217,7 @@ int cells(const GranularMaterial& m, const std::string& in, int N, muI::Viscosit
   return 0;
 }
 
-std::string shear_json_wave(const GranularMaterial& m, double I, double p, const ShearWave& w, double L, int N,
+std::string shear_json_wave(const WaveStates& states, const ShearWave& w, double L, int N,
                             const std::vector<double>& dts, const std::vector<int>& outers) {
   const double two_pi = 2.0 * 3.14159265358979323846, h = L / N, kx = two_pi * w.m / L, ky = two_pi * w.n / L;
   const struct { const char* name; muI::ViscosityStencil st; } stencils[] = {
@@ -214,7 +227,7 @@ std::string shear_json_wave(const GranularMaterial& m, double I, double p, const
   std::snprintf(buf, sizeof buf, "{\"m\": %d, \"n\": %d, \"kx\": %.9g, \"ky\": %.9g", w.m, w.n, kx, ky);
   std::string out = buf;
   for (const auto& st : stencils) {
-    std::snprintf(buf, sizeof buf, ", \"%s\": %.9g", st.name, wave_rate(m, I, p, kx, ky, h, st.st));
+    std::snprintf(buf, sizeof buf, ", \"%s\": %.9g", st.name, states.rate(kx, ky, h, st.st));
     out += buf;
     if (st.st == muI::ViscosityStencil::continuous) continue;
     std::string steps;
@@ -222,7 +235,7 @@ std::string shear_json_wave(const GranularMaterial& m, double I, double p, const
       for (int outer : outers) {
         const muI::TimeStepping ts = {dt, outer};
         std::snprintf(buf, sizeof buf, "%s{\"dt\": %.9g, \"outer\": %d, \"rate\": %.9g}", steps.empty() ? "" : ", ", dt,
-                      outer, wave_step_rate(m, I, p, kx, ky, h, st.st, ts));
+                      outer, states.step_rate(kx, ky, h, st.st, ts));
         steps += buf;
       }
     out += std::string(", \"") + st.name + "_steps\": [" + steps + "]";
@@ -241,7 +254,8 @@ int shear(const GranularMaterial& m, double I, double p, double box, const std::
       throw std::runtime_error("--modes: '" + a + "' is not M:N with integers, not both 0 (e.g. 8:1)");
     modes.push_back(w);
   }
-  const muI::FrozenState s = frozen(m, I, p);  // a non-local law's: its local limit's (k = 0)
+  const WaveStates states(m, I, p);
+  const muI::FrozenState& s = states.local();
   const double L = box * m.d, gd = I * std::sqrt(p / m.rho_p) / m.d;
   std::printf("%s at I = %g, p = %g Pa as simple shear (gamma_dot = %.6g 1/s), box %g d: eta = %.5g Pa s, C(I) = %.4g%s\n",
               m.law.name.c_str(), I, p, gd, box, s.eta, m.law.wellposedness(I),
@@ -260,22 +274,21 @@ int shear(const GranularMaterial& m, double I, double p, double box, const std::
     ShearWave arg[3];
     const muI::ViscosityStencil sts[3] = {muI::ViscosityStencil::continuous, muI::ViscosityStencil::cell,
                                           muI::ViscosityStencil::face};
-    for (int k = 0; k < 3; ++k) arg[k] = fastest_lattice_wave(m, I, p, N, L, sts[k], &best[k]);
+    for (int k = 0; k < 3; ++k) arg[k] = fastest_lattice_wave(states, N, L, sts[k], &best[k]);
     std::printf("N = %d: fastest wave, continuous %+.5g 1/s at (%d, %d); cell viscosity %+.5g at (%d, %d); face "
                 "viscosity %+.5g at (%d, %d)\n", N, best[0], arg[0].m, arg[0].n, best[1], arg[1].m, arg[1].n, best[2],
                 arg[2].m, arg[2].n);
     std::snprintf(buf, sizeof buf, "%s{\"N\": %d, \"h\": %.9g, \"fastest\": {\"continuous\": ", li ? ", " : "", N, h);
-    json += buf + shear_json_wave(m, I, p, arg[0], L, N, dts, outers) + ", \"cell\": " +
-            shear_json_wave(m, I, p, arg[1], L, N, dts, outers) + ", \"face\": " +
-            shear_json_wave(m, I, p, arg[2], L, N, dts, outers) + "}, \"modes\": [";
+    json += buf + shear_json_wave(states, arg[0], L, N, dts, outers) + ", \"cell\": " +
+            shear_json_wave(states, arg[1], L, N, dts, outers) + ", \"face\": " +
+            shear_json_wave(states, arg[2], L, N, dts, outers) + "}, \"modes\": [";
     for (std::size_t k = 0; k < modes.size(); ++k) {
       const ShearWave& w = modes[k];
       const double kx = two_pi * w.m / L, ky = two_pi * w.n / L;
       std::printf("  wave (%d, %d), %.3g cells per wavelength: continuous %+.5g, cell %+.5g, face %+.5g 1/s\n", w.m,
                   w.n, N / std::hypot(double(w.m), double(w.n)),
-                  wave_rate(m, I, p, kx, ky, h, sts[0]), wave_rate(m, I, p, kx, ky, h, sts[1]),
-                  wave_rate(m, I, p, kx, ky, h, sts[2]));
-      json += (k ? ", " : "") + shear_json_wave(m, I, p, w, L, N, dts, outers);
+                  states.rate(kx, ky, h, sts[0]), states.rate(kx, ky, h, sts[1]), states.rate(kx, ky, h, sts[2]));
+      json += (k ? ", " : "") + shear_json_wave(states, w, L, N, dts, outers);
     }
     json += "]}";
   }
