@@ -293,8 +293,9 @@ std::string openfoam_fragment(const FitReport& r) {
       o << "    " << m.parameters[q] << "    " << num(f.value[q]) << ";  // +- " << num(f.std_error[q]) << "\n";
     o << "}\n";
   }
-  // The non-local fluidity on the Jop fit (muS, mu2, I0 as Henann & Kamrin calibrate it) with the
-  // literature's A: the DEM's bins do not give A (its study sweeps it).
+  // Two laws built on the Jop fit: the non-local fluidity (muS, mu2, I0 as Henann & Kamrin
+  // calibrate it) with the literature's A, since the DEM's bins do not give A (its study sweeps it);
+  // and Barker & Gray's partial regularisation with their usual muInf and alpha.
   for (const auto& law : r.laws) {
     if (law.model.name != muI::JopLaw::name() || !law.ok() || !continuum_unusable(law).empty()) continue;
     const muI::NonlocalFluidityLaw ngf = muI::NonlocalFluidityLaw::literature();
@@ -303,6 +304,17 @@ std::string openfoam_fragment(const FitReport& r) {
       << "; " << muI::NonlocalFluidityLaw::coefficient(1) << " " << num(v[1]) << "; "
       << muI::NonlocalFluidityLaw::coefficient(2) << " " << num(v[2]) << "; " << muI::NonlocalFluidityLaw::coefficient(3)
       << " " << num(ngf.A) << "; }  // muS, mu2, I0 of the Jop fit; A of Henann & Kamrin (2013)\n";
+    const muI::BarkerGrayLaw bg = muI::BarkerGrayLaw::make(v[0], v[1], v[2]);
+    const double c[muI::BarkerGrayLaw::coefficients] = {v[0], v[1], v[2], bg.upper.mu_inf, bg.alpha};
+    if (!(bg.I1N > 0) || !std::isfinite(bg.ln_A_minus)) {
+      o << "// " << muI::BarkerGrayLaw::name() << "Coeffs: not written: the Jop fit with muInf " << num(c[3])
+        << " has no well-posed window to regularise below\n";
+      continue;
+    }
+    o << muI::BarkerGrayLaw::name() << "Coeffs {";
+    for (std::size_t q = 0; q < muI::BarkerGrayLaw::coefficients; ++q)
+      o << " " << muI::BarkerGrayLaw::coefficient(q) << " " << num(c[q]) << ";";
+    o << " }  // the Jop fit, partially regularised below I = " << num(bg.I1N) << " (Barker & Gray 2017's muInf, alpha)\n";
   }
   return o.str();
 }

@@ -371,10 +371,11 @@ struct JopInfinityLaw {
 
 // Barker & Gray (2017) partially regularised law: JopInfinityLaw above I₁ᴺ (the lower root of
 // its C), sqrt(α / ln(A₋/I)) below, with A₋ making μ continuous. α < 2 is required; α = 1.9,
-// μ_∞ = 0.05 are the usual values.
+// μ_∞ = 0.05 are the usual values. ln A₋ = ln I₁ᴺ + α/μ(I₁ᴺ)² is kept, not A₋: A₋/I overflows
+// at the creeping bed's I for a small μ(I₁ᴺ).
 struct BarkerGrayLaw {
   JopInfinityLaw upper;
-  double alpha, I1N, A_minus;
+  double alpha, I1N, ln_A_minus;
 
   static const char* name() { return "BarkerGrayMuI"; }
   static const std::size_t coefficients = 5;
@@ -387,13 +388,13 @@ struct BarkerGrayLaw {
     const JopInfinityLaw up = {mu1, mu2, I0, mu_inf};
     const double i1 = wellposed_window(up).low;
     const double m = up.mu(i1);
-    BarkerGrayLaw l = {up, alpha, i1, i1 * std::exp(alpha / (m * m))};
+    BarkerGrayLaw l = {up, alpha, i1, std::log(i1) + alpha / (m * m)};
     return l;
   }
-  double mu(double I) const { return I < I1N ? std::sqrt(alpha / std::log(A_minus / I)) : upper.mu(I); }
+  double mu(double I) const { return I < I1N ? std::sqrt(alpha / (ln_A_minus - std::log(I))) : upper.mu(I); }
   double dmu_dI(double I) const {
     if (I >= I1N) return upper.dmu_dI(I);
-    return 0.5 * std::sqrt(alpha) * std::pow(std::log(A_minus / I), -1.5) / I;
+    return 0.5 * std::sqrt(alpha) * std::pow(ln_A_minus - std::log(I), -1.5) / I;
   }
 };
 

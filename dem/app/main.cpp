@@ -21,6 +21,7 @@
 #include "Homogeniser.hpp"
 #include "Progress.hpp"
 #include "Run.hpp"
+#include "RunShared.hpp"
 
 using namespace rheodrum;
 
@@ -121,31 +122,47 @@ double logged_rate(const std::string& dir) {
   return rate;
 }
 
+// The speeds of a sweep, each case resolved on its own (spin-up and sampling may be given in
+// revolutions) and planned as its run plans it: settling only at the first.
+struct SweepSpeed {
+  double rpm;
+  CaseConfig c;
+  RunPlan plan;
+  std::int64_t least_steps() const { return plan.phases.settle + plan.spinup_min + plan.phases.sampling; }
+  std::int64_t most_steps() const {
+    return c.spinup_until_steady ? plan.phases.settle + plan.spinup_max + plan.phases.sampling : least_steps();
+  }
+};
+std::vector<SweepSpeed> sweep_speeds(const std::string& case_path, const std::vector<std::string>& overrides) {
+  const CaseConfig base = load_case(case_path, overrides);
+  std::vector<SweepSpeed> speeds;
+  for (const double rpm : base.sweep_rpm) {
+    std::vector<std::string> ov = overrides;
+    ov.push_back("drum.rpm=" + std::to_string(rpm));
+    CaseConfig c = load_case(case_path, ov);
+    const RunPlan plan = plan_run(c, !speeds.empty());
+    speeds.push_back({rpm, std::move(c), plan});
+  }
+  return speeds;
+}
+
 // `dem sweep --dry-run`: what the sweep would run, and how long at a given speed.
 int sweep_plan(const std::string& case_path, const std::vector<std::string>& overrides, const std::string& out,
                double rate) {
-  const CaseConfig base = load_case(case_path, overrides);
-  const auto n = static_cast<double>(base.resolved_bead_count());
+  const std::vector<SweepSpeed> speeds = sweep_speeds(case_path, overrides);
+  const auto n = static_cast<double>(speeds.front().c.resolved_bead_count());
   double total = 0, longest = 0;  // longest: every until-steady spin-up to its limit
   std::printf("%-10s %12s %12s %12s %16s\n", "speed", "settle", "spin-up", "sampling", "particle-steps");
-  bool first = true;
-  for (const double rpm : base.sweep_rpm) {
-    // Each speed resolved on its own: spin-up and sampling may be given in revolutions.
-    std::vector<std::string> ov = overrides;
-    ov.push_back("drum.rpm=" + std::to_string(rpm));
-    const CaseConfig c = load_case(case_path, ov);
-    const auto settle = first ? std::llround(c.settle_time / c.dt) : 0LL;
-    const auto spin = std::llround(c.spinup_time / c.dt);
-    const auto sample = static_cast<long long>(c.snapshots * c.sample_interval);
-    const double ps = n * static_cast<double>(settle + spin + sample);
-    std::printf("%-10s %12lld %12lld %12lld %16.4g%s\n", run_group_name(rpm).c_str(), settle, spin, sample, ps,
-                c.spinup_until_steady ? (" (spin-up until steady: up to " +
-                                         std::to_string(std::llround(c.spinup_max_time / c.dt)) + ")").c_str() : "");
+  for (const SweepSpeed& s : speeds) {
+    const Phases& p = s.plan.phases;
+    const double ps = n * static_cast<double>(s.least_steps());
+    std::printf("%-10s %12lld %12lld %12lld %16.4g%s\n", run_group_name(s.rpm).c_str(), static_cast<long long>(p.settle),
+                static_cast<long long>(s.plan.spinup_min), static_cast<long long>(p.sampling), ps,
+                s.c.spinup_until_steady
+                    ? (" (spin-up until steady: up to " + std::to_string(s.plan.spinup_max) + ")").c_str()
+                    : "");
     total += ps;
-    longest += c.spinup_until_steady
-                   ? n * static_cast<double>(settle + std::llround(c.spinup_max_time / c.dt) + sample)
-                   : ps;
-    first = false;
+    longest += n * static_cast<double>(s.most_steps());
   }
   const bool range = longest > total;
   std::printf("total: %.4g particle-steps (%lld beads)", total, static_cast<long long>(n));
@@ -162,6 +179,43 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
     std::printf("no speed known: pass --rate R (particle-steps/s, e.g. from bench/dem-long-run)\n");
   }
   return 0;
+}
+
+// `dem sweep`: every speed in order, each from the previous one's final state, with the whole
+// sweep's ETA (the rest at its least and its most steps, at this invocation's rate so far, else
+// the rate a run under the output directory logged) before each speed.
+void run_sweep(const CommonOptions& o) {
+  const std::vector<SweepSpeed> speeds = sweep_speeds(o.case_path, o.overrides);
+  const auto n = static_cast<double>(speeds.front().c.resolved_bead_count());
+  const auto started = std::chrono::steady_clock::now();
+  double done_particle_steps = 0;
+  const double logged = std::filesystem::is_directory(o.out_dir) ? logged_rate(o.out_dir) : 0.0;
+  std::string previous;
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    const SweepSpeed& s = speeds[k];
+    const std::string dir = o.out_dir + "/" + run_group_name(s.rpm);
+    const bool finished = std::filesystem::exists(dir + "/" + final_file);
+    if (!o.quiet && !(o.resume && finished)) {
+      double least = 0, most = 0;
+      for (std::size_t j = k; j < speeds.size(); ++j) {
+        least += n * static_cast<double>(speeds[j].least_steps());
+        most += n * static_cast<double>(speeds[j].most_steps());
+      }
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      const double rate = done_particle_steps > 0 ? done_particle_steps / secs : logged;
+      std::fprintf(stderr, "sweep: speed %zu of %zu, %g rpm in %s", k + 1, speeds.size(), s.rpm, dir.c_str());
+      if (rate > 0)
+        std::fprintf(stderr, "; the sweep's rest %s to %s at %.3g particle-steps/s", format_duration(least / rate).c_str(),
+                     format_duration(most / rate).c_str(), rate);
+      std::fprintf(stderr, "\n");
+    }
+    const bool started_here = std::filesystem::exists(dir + "/" + (o.engine == "lammps" ? lammps_state_file : checkpoint_file));
+    RunOptions ro{dir, o.threads, o.resume && started_here, previous, -1, o.quiet, o.fixed_threads};
+    const RunResult r = run_with(o, s.c, ro);
+    report(dir, r);
+    done_particle_steps += n * static_cast<double>(r.steps);
+    previous = dir;
+  }
 }
 
 // Derived quantities of a case, as `key = value` lines (read by bench/ and by people).
@@ -267,20 +321,7 @@ int main(int argc, char** argv) {
     } else if (*sweep && dry_run) {
       return sweep_plan(sweep_o.case_path, sweep_o.overrides, sweep_o.out_dir, rate);
     } else if (*sweep) {
-      const CaseConfig base = load_case(sweep_o.case_path, sweep_o.overrides);
-      std::string previous;
-      for (const double rpm : base.sweep_rpm) {
-        std::vector<std::string> ov = sweep_o.overrides;
-        ov.push_back("drum.rpm=" + std::to_string(rpm));
-        const CaseConfig c = load_case(sweep_o.case_path, ov);
-        const std::string dir = sweep_o.out_dir + "/" + run_group_name(rpm);
-        const bool started =
-            std::filesystem::exists(dir + "/" + (sweep_o.engine == "lammps" ? lammps_state_file : checkpoint_file));
-        RunOptions o{dir, sweep_o.threads, sweep_o.resume && started, previous, -1, sweep_o.quiet, sweep_o.fixed_threads};
-        if (!sweep_o.quiet) std::fprintf(stderr, "sweep: %g rpm in %s\n", rpm, dir.c_str());
-        report(dir, run_with(sweep_o, c, o));
-        previous = dir;
-      }
+      run_sweep(sweep_o);
     } else if (*homog) {
       hom.kernel = kernel_shape(hom_kernel);
       hom.protocol = hom_protocol == "stream" ? TimeProtocol::Stream : TimeProtocol::Groups;

@@ -9,6 +9,7 @@
 
 #include "FrictionFits.hpp"
 #include "Hdf5File.hpp"
+#include "LawCoefficients.hpp"
 #include "MuILaws.hpp"
 
 using namespace rheodrum;
@@ -160,4 +161,50 @@ TEST(Fits, TheStandardStressNormIsSqrtTwoTimesSpecs) {
   EXPECT_EQ(openfoam_fragment(standard), openfoam_fragment(spec));
   EXPECT_NE(fits_table(standard).find("standard stress norm"), std::string::npos);
   fs::remove(path);
+}
+
+// muIFits carries the two laws a continuum runs on the Jop fit: the non-local fluidity (μs, μ₂, I₀
+// of the fit, the literature's A) and Barker & Gray's partial regularisation (the fit's μ₁, μ₂, I₀
+// with their μ∞ and α), each read back as the viscosity models read it.
+TEST(Fits, TheJopFitsNonlocalAndBarkerGrayFormsAreWrittenForTheContinuum) {
+  const fs::path path = fs::temp_directory_path() / "rheodrum-test-derived-laws.h5";
+  const Synthetic s = draw(jop_model(), {0.38, 0.64, 0.28}, 0.02, 5);
+  {
+    Hdf5File f = Hdf5File::create(path.string());
+    f.create_group("/rpm10");
+    const std::size_t n = s.I.size();
+    f.write("/rpm10/valid", std::vector<double>(n, 1.0), n, 1);
+    f.write("/rpm10/I", s.I, n, 1);
+    f.write("/rpm10/mu", s.mu, n, 1);
+    f.write("/rpm10/phi", std::vector<double>(n, 0.6), n, 1);
+    f.write("/rpm10/count", std::vector<double>(n, 50.0), n, 1);
+    f.close();
+  }
+  const FitReport r = fit_dem_fields(path.string(), {}, FitWeight::None);
+  fs::remove(path);
+  const LawFit& jop = r.laws[0];
+  ASSERT_EQ(jop.model.name, "JopMuI");
+  ASSERT_TRUE(jop.ok()) << jop.error;
+  const fs::path file = fs::temp_directory_path() / "rheodrum-test-muIFits";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  const std::string fragment = openfoam_fragment(r);
+  std::fputs(fragment.c_str(), f);
+  std::fclose(f);
+  const auto coefficients = read_coefficient_file(file.string());
+  fs::remove(file);
+  const double* v = jop.result.value.data();
+  ASSERT_TRUE(coefficients.count("BarkerGrayMuI")) << fragment;
+  const auto bg = coefficient_values("BarkerGrayMuI", coefficients.at("BarkerGrayMuI"));
+  const muI::BarkerGrayLaw usual = muI::BarkerGrayLaw::make(v[0], v[1], v[2]);
+  const std::vector<double> want = {v[0], v[1], v[2], usual.upper.mu_inf, usual.alpha};
+  ASSERT_EQ(bg.size(), want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) EXPECT_NEAR(bg[k], want[k], 1e-6 * std::abs(want[k])) << k;
+  // Continuous at its switch and equal to the fit's Jop law above it (to μ∞'s term).
+  const muI::BarkerGrayLaw law = muI::BarkerGrayLaw::from(bg.data());
+  EXPECT_NEAR(law.mu(law.I1N * (1 - 1e-9)), law.mu(law.I1N * (1 + 1e-9)), 1e-6);
+  ASSERT_TRUE(coefficients.count("nonlocalFluidity")) << fragment;
+  const auto ngf = coefficient_values("nonlocalFluidity", coefficients.at("nonlocalFluidity"));
+  EXPECT_NEAR(ngf[0], v[0], 1e-6 * v[0]);
+  EXPECT_NEAR(ngf[3], muI::NonlocalFluidityLaw::literature().A, 1e-12);
 }

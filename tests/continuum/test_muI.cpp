@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 
 #include "MuILaws.hpp"
@@ -42,6 +43,21 @@ TEST(MuI, BarkerGrayIsContinuousAndWellPosedBelowTheWindow) {
   const double h = 1e-7;
   const double I = 0.5 * bg.I1N;
   EXPECT_NEAR(bg.dmu_dI(I), (bg.mu(I + h * I) - bg.mu(I - h * I)) / (2 * h * I), 1e-5 * bg.dmu_dI(I));
+}
+
+// A small μ(I₁ᴺ) (the quick drum's fitted Jop law, μ₁ 0.264) puts A₋ = I₁ᴺ e^{α/μ²} near 1e8: at
+// the solver's smallest I (its strain-rate floor VSMALL, I ~ 1e-301) the law stays finite and
+// raises no overflow, where A₋/I would (a trapped floating-point exception in foamRun).
+TEST(MuI, BarkerGrayStaysFiniteAtTheSolversSmallestI) {
+  const BarkerGrayLaw bg = BarkerGrayLaw::make(0.2637, 0.5499, 0.01536);
+  EXPECT_GT(bg.ln_A_minus, std::log(1e7));
+  std::feclearexcept(FE_ALL_EXCEPT);
+  for (double I = 1e-301; I < 1; I *= 1e10) {
+    const double m = bg.mu(I), dm = bg.dmu_dI(I), C = wellposedness(bg, I);
+    EXPECT_TRUE(std::isfinite(m) && std::isfinite(dm) && std::isfinite(C)) << I;
+    EXPECT_GT(m, 0.0) << I;
+  }
+  EXPECT_FALSE(std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO));
 }
 
 // The short-wave growth rate is positive for some orientation exactly where C(I) > 0, grows as
