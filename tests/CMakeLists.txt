@@ -91,4 +91,8 @@ if(RHEODRUM_OPENFOAM_TESTS)
   # Alone: it builds in build/ and runs the DEM on both cores.
   add_test(NAME pipeline.allrun-reduced COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/allrun-reduced)
   set_tests_properties(pipeline.allrun-reduced PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+  # ./Allrun --sweep in miniature (three speeds, reduced protocol): interrupted, resumed, up to date,
+  # every output at its speed.
+  add_test(NAME pipeline.allrun-sweep COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/allrun-sweep)
+  set_tests_properties(pipeline.allrun-sweep PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 endif()
