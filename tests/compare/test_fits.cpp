@@ -124,23 +124,26 @@ TEST(Fits, LawsAndDerivatives) {
   EXPECT_NEAR(muI::nu(muI::DaCruzLaw{0.25, 1.1}, 0.5), 0.5 * 1.1 / 0.8, 1e-15);
 }
 
+// A dem.h5 of one run (rpm10) whose valid bins are the synthetic sample's.
+static void write_dem_fields(const fs::path& path, const Synthetic& s) {
+  Hdf5File f = Hdf5File::create(path.string());
+  f.create_group("/rpm10");
+  const std::size_t n = s.I.size();
+  f.write("/rpm10/valid", std::vector<double>(n, 1.0), n, 1);
+  f.write("/rpm10/I", s.I, n, 1);
+  f.write("/rpm10/mu", s.mu, n, 1);
+  f.write("/rpm10/phi", std::vector<double>(n, 0.6), n, 1);
+  f.write("/rpm10/count", std::vector<double>(n, 50.0), n, 1);
+  f.close();
+}
+
 // The standard stress norm |τ| = √(τ:τ) is √2 SPEC's |τ|_J for every tensor: fitted to μ in it,
 // every law's μ-coefficients, their standard errors and the RMSE are √2 SPEC's, I₀ the same;
 // fits.json labels both sets and muIFits (the continuum's) is SPEC's whichever is reported first.
 TEST(Fits, TheStandardStressNormIsSqrtTwoTimesSpecs) {
   const fs::path path = fs::temp_directory_path() / "rheodrum-test-stress-norm.h5";
   const Synthetic s = draw(jop_model(), {0.38, 0.64, 0.28}, 0.02, 5);
-  {
-    Hdf5File f = Hdf5File::create(path.string());
-    f.create_group("/rpm10");
-    const std::size_t n = s.I.size();
-    f.write("/rpm10/valid", std::vector<double>(n, 1.0), n, 1);
-    f.write("/rpm10/I", s.I, n, 1);
-    f.write("/rpm10/mu", s.mu, n, 1);
-    f.write("/rpm10/phi", std::vector<double>(n, 0.6), n, 1);
-    f.write("/rpm10/count", std::vector<double>(n, 50.0), n, 1);
-    f.close();
-  }
+  write_dem_fields(path, s);
   const FitReport spec = fit_dem_fields(path.string(), {}, FitWeight::None);
   const FitReport standard = fit_dem_fields(path.string(), {}, FitWeight::None, StressNorm::Standard);
   ASSERT_EQ(spec.laws.size(), 3u);
@@ -169,17 +172,7 @@ TEST(Fits, TheStandardStressNormIsSqrtTwoTimesSpecs) {
 TEST(Fits, TheJopFitsNonlocalAndBarkerGrayFormsAreWrittenForTheContinuum) {
   const fs::path path = fs::temp_directory_path() / "rheodrum-test-derived-laws.h5";
   const Synthetic s = draw(jop_model(), {0.38, 0.64, 0.28}, 0.02, 5);
-  {
-    Hdf5File f = Hdf5File::create(path.string());
-    f.create_group("/rpm10");
-    const std::size_t n = s.I.size();
-    f.write("/rpm10/valid", std::vector<double>(n, 1.0), n, 1);
-    f.write("/rpm10/I", s.I, n, 1);
-    f.write("/rpm10/mu", s.mu, n, 1);
-    f.write("/rpm10/phi", std::vector<double>(n, 0.6), n, 1);
-    f.write("/rpm10/count", std::vector<double>(n, 50.0), n, 1);
-    f.close();
-  }
+  write_dem_fields(path, s);
   const FitReport r = fit_dem_fields(path.string(), {}, FitWeight::None);
   fs::remove(path);
   const LawFit& jop = r.laws[0];
