@@ -122,11 +122,16 @@ def trend_figures(out, speeds, metrics, fits):
     ax.set_title("DEM compressibility over the valid bed", fontsize=10)
     ax.legend(fontsize=8)
     ax = axes[1][2]
-    for law, y in case_series(lambda c, m: c["illposed_fraction"].get(c["law"], {}).get("dem_bed", np.nan)).items():
-        ax.plot(rpm, 100 * y, "o-", label=law)
+    # Every law compare knows, on the coefficients of the drums (muIFits, the pooled fit): the same
+    # for each case of a speed, so the first case's.
+    known = sorted({law for m in metrics.values() for c in m["cases"][:1] for law in c["illposed_fraction"]})
+    for law in known:
+        y = [m["cases"][0]["illposed_fraction"].get(law, {}).get("dem_bed", np.nan) if m else np.nan
+             for m in (metrics.get(s["group"]) for s in speeds)]
+        ax.plot(rpm, 100 * np.array(y, dtype=float), "o-", label=law)
     ax.set_xlabel("rpm")
     ax.set_ylabel("% of the DEM's bed")
-    ax.set_title("where each law is ill-posed on the DEM's I", fontsize=10)
+    ax.set_title("where each law (pooled fit) is ill-posed on the DEM's I", fontsize=10)
     ax.legend(fontsize=8)
     fig.savefig(os.path.join(folder, "trends.tmp.png"), dpi=100)
     plt.close(fig)
