@@ -129,20 +129,33 @@ def error_against_I(f, cases, metrics, out):
     plt.close(fig)
 
 
-def centre_line(f, cases, vw, out):
-    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+def centre_line(f, cases, metrics, vw, out):
+    """The velocity along the line through the drum centre: the DEM with its statistical error
+    (the bins' v_err along the line, ± 1 standard error), each continuum case, and for a drum given
+    on several meshes its finest mesh with the mesh band (± GCI of each point)."""
+    fig, ax = plt.subplots(figsize=(6, 5))
+    banded = {s["cases"][0]: s for s in metrics.get("mesh_series", [])}
     for label, group, style in [("DEM", "dem", "k-")] + [(n, f"cases/{n}", None) for n in cases]:
         p = f[f"{group}/centre_line"][:]
         depth, occ, u = p[:, 1], p[:, 2], p[:, 3]
         ok = np.isfinite(depth) & np.isfinite(u) & (occ >= 0.5)
         args = [style] if style else []
-        ax.plot(u[ok] / vw, 1000 * depth[ok], *args, label=label, lw=2 if label == "DEM" else 1.2)
+        (line,) = ax.plot(u[ok] / vw, 1000 * depth[ok], *args, label=label, lw=2 if label == "DEM" else 1.2)
+        band = None
+        if group == "dem" and p.shape[1] > 5 and np.isfinite(p[ok, 5]).any():
+            band, what = p[:, 5] / vw, "DEM ± statistical error"
+        elif label in banded and f"mesh_series/{label}/centre_line_gci" in f:
+            band, what = f[f"mesh_series/{label}/centre_line_gci"][:].ravel(), f"{label} ± mesh band (GCI)"
+        if band is not None:
+            b = ok & np.isfinite(band)
+            ax.fill_betweenx(1000 * depth[b], u[b] / vw - band[b], u[b] / vw + band[b], color=line.get_color(),
+                             alpha=0.25, lw=0, label=what)
     ax.axvline(0, color="0.6", lw=0.8)
     ax.invert_yaxis()
     ax.set_xlabel("velocity along the surface, down-slope, / ΩR")
     ax.set_ylabel("depth below the free surface [mm]")
     ax.set_title("line through the drum centre, normal to the free surface", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "centre_line_profiles.png"), dpi=110)
     plt.close(fig)
@@ -294,7 +307,7 @@ def main():
         speed_maps(f, cases, vw, R, xe, ye, out)
         wellposedness_maps(f, cases, R, xe, ye, out)
         error_against_I(f, cases, metrics, out)
-        centre_line(f, cases, vw, out)
+        centre_line(f, cases, metrics, vw, out)
         mesh_bands(f, metrics, out)
     write_html(metrics, out)
     print(f"written: {out}/compare.html", file=sys.stderr)

@@ -45,9 +45,10 @@ string change_point_json(const ChangePoint& c, const std::vector<BinnedMedian>& 
 
 void write_profile(Hdf5File& f, const string& group, const DrumMetrics& m) {
   std::vector<double> t;
-  for (const ProfilePoint& p : m.profile) t.insert(t.end(), {p.s, p.depth, p.occupancy, p.u_down, p.u_down_drum});
-  f.write(group + "/centre_line", t, m.profile.size(), 5);
-  f.attribute(group + "/centre_line", "columns", string("s depth occupancy u_down u_down_drum_frame"));
+  for (const ProfilePoint& p : m.profile)
+    t.insert(t.end(), {p.s, p.depth, p.occupancy, p.u_down, p.u_down_drum, p.u_down_err});
+  f.write(group + "/centre_line", t, m.profile.size(), 6);
+  f.attribute(group + "/centre_line", "columns", string("s depth occupancy u_down u_down_drum_frame u_down_err"));
   std::vector<double> sx = m.surface_x, sy = m.surface_y, line;
   for (std::size_t k = 0; k < sx.size(); ++k) line.insert(line.end(), {sx[k], sy[k]});
   f.write(group + "/surface_points", line, sx.size(), 2);
@@ -217,6 +218,7 @@ void write_compare_h5(const Comparison& c, const string& path) {
       f.attribute(g, "cases", names);
       f.write(g + "/gci_velocity", s.gci_velocity, {ny, nx});
       f.write(g + "/dem_error", s.dem_error, {ny, nx});
+      if (!s.centre_line_gci.empty()) f.write(g + "/centre_line_gci", s.centre_line_gci, s.centre_line_gci.size(), 1);
       f.write(g + "/significant", std::vector<double>(s.significant.begin(), s.significant.end()), {ny, nx});
       f.attribute(g + "/significant", "values", string("-1 not compared on every mesh, 0 within the bands, 1 significant"));
     }

@@ -181,6 +181,20 @@ Comparison compare_runs(DemRun dem, const std::vector<ContinuumCells>& cases, co
   return c;
 }
 
+namespace {
+// A centre-line profile's u_down at a depth below its own free surface (linear between its
+// points); NaN outside it or where it has no flow.
+double u_down_at_depth(const std::vector<ProfilePoint>& p, double depth) {
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const double a = p[k - 1].depth, b = p[k].depth;
+    if (!(std::isfinite(a) && std::isfinite(b)) || depth < std::min(a, b) || depth > std::max(a, b)) continue;
+    const double w = b == a ? 0.0 : (depth - a) / (b - a);
+    return p[k - 1].u_down + w * (p[k].u_down - p[k - 1].u_down);
+  }
+  return NAN;
+}
+}  // namespace
+
 void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, const GciOptions& o) {
   // Alike: the same law and coefficients, regularisation and speed.
   std::map<std::string, std::vector<std::size_t>> groups;
@@ -240,6 +254,14 @@ void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, c
       count(s.significant_by_class, "all");
       if (fine.posedness_dem[b] >= 0) count(s.significant_by_class, posedness_name(fine.posedness_dem[b]));
       if (c.region[b] >= 0) count(s.significant_by_region, region_name(c.region[b]));
+    }
+    const std::vector<ProfilePoint>& line = fine.metrics.profile;
+    s.centre_line_gci.assign(line.size(), NAN);
+    for (std::size_t q = 0; q < line.size(); ++q) {
+      std::vector<double> u;
+      for (std::size_t k : members) u.push_back(u_down_at_depth(c.cases[k].metrics.profile, line[q].depth) / vw);
+      if (std::all_of(u.begin(), u.end(), [](double v) { return std::isfinite(v); }))
+        s.centre_line_gci[q] = mesh_uncertainty(u, s.ratio, o).gci;
     }
     for (const auto& [name, field] : drum_measures()) {
       std::vector<double> f;

@@ -100,6 +100,9 @@ struct MeshSeries {
   std::vector<double> gci_velocity, dem_error;
   std::vector<int> significant;    // 1: |U − v| exceeds both; 0: not; -1: not compared on every level
   std::vector<MeshUncertainty> bin_x, bin_y;  // per bin, the velocity components' (for the bands)
+  // Per point of the finest case's centre-line profile, the GCI of u_down / ΩR over the levels'
+  // profiles at the same depth below each one's free surface; NaN where a level has no flow there.
+  std::vector<double> centre_line_gci;
   std::map<std::string, MeshUncertainty> measures;  // by drum_measures()' names
   // Significant bins per class (posedness on the DEM's I, of the finest case) and per region:
   // {significant, compared}.

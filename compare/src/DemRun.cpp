@@ -69,7 +69,7 @@ DemRun read_dem_run(const std::string& path, const std::string& run, double rpm_
 }
 
 BinnedFlow dem_flow(const DemRun& d) {
-  BinnedFlow f{&d.grid, {}, d.v, d.omega, d.drum_radius};
+  BinnedFlow f{&d.grid, {}, d.v, d.omega, d.drum_radius, d.v_err};
   for (double phi : d.phi) f.occupancy.push_back(phi / d.bed_packing_fraction);
   return f;
 }

@@ -75,11 +75,14 @@ DrumMetrics drum_metrics(const BinnedFlow& f, double span, double rigid_tol) {
   const double h = 0.25 * (g.x_edges[1] - g.x_edges[0]);
   for (double s = f.drum_radius; s >= -f.drum_radius; s -= h) {
     const double x = s * m.n[0], y = s * m.n[1];
-    ProfilePoint p{s, NAN, interpolate(g, f.occupancy, 1, 0, x, y), NAN, NAN};
+    ProfilePoint p{s, NAN, interpolate(g, f.occupancy, 1, 0, x, y), NAN, NAN, NAN};
     const double vx = interpolate(g, f.v, 3, 0, x, y), vy = interpolate(g, f.v, 3, 1, x, y);
     p.u_down = vx * m.t_down[0] + vy * m.t_down[1];
     // Drum-frame: subtract the wall's rigid rotation Ω e_z × x.
     p.u_down_drum = (vx + f.omega * y) * m.t_down[0] + (vy - f.omega * x) * m.t_down[1];
+    if (!f.v_err.empty())  // the components' errors taken as independent
+      p.u_down_err = std::hypot(interpolate(g, f.v_err, 3, 0, x, y) * m.t_down[0],
+                                interpolate(g, f.v_err, 3, 1, x, y) * m.t_down[1]);
     m.profile.push_back(p);
   }
   std::size_t top = m.profile.size();

@@ -13,6 +13,7 @@ struct BinnedFlow {
   std::vector<double> occupancy;  // 1 in the bed, 0 in the air (φ/φ_bed for the DEM, α for the continuum)
   std::vector<double> v;          // 3 per bin, lab frame; NaN where there is no material
   double omega, drum_radius;      // the drum turns anticlockwise for omega > 0
+  std::vector<double> v_err = {};  // 3 per bin: the statistical error of v (the DEM's); empty: none
 };
 
 struct ProfilePoint {
@@ -21,6 +22,7 @@ struct ProfilePoint {
   double occupancy;
   double u_down;       // lab velocity along the surface, down-slope positive [m/s]
   double u_down_drum;  // the same in the drum frame
+  double u_down_err;   // the statistical error of u_down (the bins' v_err interpolated); NaN: none
 };
 
 struct DrumMetrics {

@@ -338,13 +338,40 @@ TEST(Compare, MeshSeriesCallsSignificantOnlyWhatTheMeshesDoNotExplain) {
       EXPECT_NEAR(s.gci_velocity[b], 1.25 * 0.2 * std::pow(0.5, 1.5), 1e-9) << b;
     }
   EXPECT_EQ(s.measures.at("angle_deg").convergence, "unchanged");
+  // The centre line: each point's band is the GCI of the levels' u_down at its depth (here the
+  // levels share their free surface, so their points); it crosses the rising bed, where they differ.
+  const auto& line = converging.cases[s.cases[0]].metrics.profile;
+  ASSERT_EQ(s.centre_line_gci.size(), line.size());
+  std::size_t banded = 0;
+  for (std::size_t q = 0; q < line.size(); ++q) {
+    if (!std::isfinite(s.centre_line_gci[q])) continue;
+    std::vector<double> u;
+    for (std::size_t k : s.cases) u.push_back(converging.cases[k].metrics.profile[q].u_down / vw);
+    EXPECT_NEAR(s.centre_line_gci[q], mesh_uncertainty(u, s.ratio).gci, 1e-12) << q;
+    banded += s.centre_line_gci[q] > 1e-6;
+  }
+  EXPECT_GT(banded, 3u);
 
   const Comparison offset = series(0.3);
   const MeshSeries& o = offset.mesh_series.at(0);
   EXPECT_EQ(o.significant_by_region.at("rising").first, o.significant_by_region.at("rising").second);
   EXPECT_EQ(o.significant_by_region.at("flowing").first, 0u);
   d.v_err.assign(d.v.size(), 0.5 * vw);  // a DEM too noisy to tell
-  EXPECT_EQ(series(0.3).mesh_series.at(0).significant_by_region.at("rising").first, 0u);
+  const Comparison noisy = series(0.3);
+  EXPECT_EQ(noisy.mesh_series.at(0).significant_by_region.at("rising").first, 0u);
+  // Its centre line carries the error of u_down: 0.5 ΩR in each component is 0.5 ΩR along any
+  // direction in the plane; none where the DEM gives none.
+  std::size_t with_error = 0;
+  for (const ProfilePoint& p : noisy.dem_metrics.profile)
+    if (std::isfinite(p.u_down)) {
+      EXPECT_NEAR(p.u_down_err, 0.5 * vw, 1e-12);
+      ++with_error;
+    }
+  EXPECT_GT(with_error, 10u);
+  for (const ProfilePoint& p : converging.dem_metrics.profile)
+    if (std::isfinite(p.u_down)) {
+      EXPECT_EQ(p.u_down_err, 0.0);
+    }
 
   std::vector<ContinuumCells> same(2, continuum_from(d));
   same[0].cells_per_bead = same[1].cells_per_bead = 1.0, same[1].name = "twin";
