@@ -80,7 +80,11 @@ def continuum_rows(folder):
         steady = re.search(r"granularSteadiness: steady at t = ([0-9.eE+-]+)", log)
         last_t = re.findall(r"^Time = ([0-9.eE+-]+)", log, flags=re.M)
         clock = re.findall(r"ExecutionTime = ([0-9.]+) s", log)
+        # An unsteady run's last measured change over the steadiness window (granularSteadiness).
+        change = re.findall(r"change over ([0-9.eE+-]+) s: ([0-9.eE+-]+) % \(energy\), ([0-9.eE+-]+) % \(centre\)", log)
+        why = (f" (last change over {float(change[-1][0]):.2f} s: kinetic energy {float(change[-1][1]):.1f} %, "
+               f"centre {float(change[-1][2]):.2f} % R)") if change else ""
         rows.append([name, f"steady at t = {float(steady.group(1)):.2f} s" if steady
-                     else f"not steady by t = {float(last_t[-1]):.2f} s" if last_t else "did not run",
+                     else f"not steady by t = {float(last_t[-1]):.2f} s{why}" if last_t else "did not run",
                      f"{float(clock[-1]):.0f} s" if clock else "—", d])
     return rows
