@@ -20,6 +20,17 @@ from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 REGION_NAMES = {0: "flowing layer", 1: "rising bed", 2: "creeping zone"}
 
 
+def panel_grid(n, width, height, cols=3, **kw):
+    """A figure of n panels, at most `cols` to a row (the unused ones hidden): (figure, axes grid,
+    the n panels in order)."""
+    cols = max(1, min(cols, n))
+    rows = -(-n // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False, **kw)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    return fig, axes, list(axes.flat[:n])
+
+
 def drum_axes(ax, R):
     t = np.linspace(0, 2 * np.pi, 200)
     ax.plot(R * np.cos(t), R * np.sin(t), "k-", lw=0.8)
@@ -98,14 +109,13 @@ def wellposedness_maps(f, cases, R, xe, ye, out):
 
 
 def error_against_I(f, cases, metrics, out):
-    n = len(cases)
-    fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 4), squeeze=False)
+    fig, _, panels = panel_grid(len(cases), 5.2, 4)
     I = f["dem/I"][:]
     for k, name in enumerate(cases):
         g = f[f"cases/{name}"]
         e, C, reg = g["error"][:], g["C_dem"][:], g["posedness_dem"][:] == 2
         ok = np.isfinite(e) & (I > 0)
-        ax = axes[0, k]
+        ax = panels[k]
         lim = np.nanmax(np.abs(C[ok])) if ok.any() else 1
         s = ax.scatter(I[ok & ~reg], e[ok & ~reg], c=C[ok & ~reg], cmap="RdBu_r", norm=TwoSlopeNorm(0, -lim, lim), s=14,
                        edgecolors="k", linewidths=0.3)
@@ -130,32 +140,47 @@ def error_against_I(f, cases, metrics, out):
 
 
 def centre_line(f, cases, metrics, vw, out):
-    """The velocity along the line through the drum centre: the DEM with its statistical error
-    (the bins' v_err along the line, ± 1 standard error), each continuum case, and for a drum given
-    on several meshes its finest mesh with the mesh band (± GCI of each point)."""
-    fig, ax = plt.subplots(figsize=(6, 5))
-    banded = {s["cases"][0]: s for s in metrics.get("mesh_series", [])}
-    for label, group, style in [("DEM", "dem", "k-")] + [(n, f"cases/{n}", None) for n in cases]:
+    """The velocity along the line through the drum centre, a panel per drum: the DEM with its
+    statistical error (the bins' v_err along the line, ± 1 standard error) in every panel; a drum
+    given on several meshes with its finest mesh's band (± the GCI at each depth) and its coarser
+    meshes dashed; a drum on one mesh alone."""
+    series = {s["cases"][0]: s["cases"] for s in metrics.get("mesh_series", [])}
+    in_series = {n for members in series.values() for n in members}
+    panels = [series.get(n, [n]) for n in cases if n in series or n not in in_series]
+    fig, axes, drum_axes_ = panel_grid(len(panels), 4.6, 4.2, sharex=True, sharey=True)
+    cols = axes.shape[1]
+
+    def profile(group):
         p = f[f"{group}/centre_line"][:]
-        depth, occ, u = p[:, 1], p[:, 2], p[:, 3]
-        ok = np.isfinite(depth) & np.isfinite(u) & (occ >= 0.5)
-        args = [style] if style else []
-        (line,) = ax.plot(u[ok] / vw, 1000 * depth[ok], *args, label=label, lw=2 if label == "DEM" else 1.2)
-        band = None
-        if group == "dem" and p.shape[1] > 5 and np.isfinite(p[ok, 5]).any():
-            band, what = p[:, 5] / vw, "DEM ± statistical error"
-        elif label in banded and f"mesh_series/{label}/centre_line_gci" in f:
-            band, what = f[f"mesh_series/{label}/centre_line_gci"][:].ravel(), f"{label} ± mesh band (GCI)"
-        if band is not None:
-            b = ok & np.isfinite(band)
-            ax.fill_betweenx(1000 * depth[b], u[b] / vw - band[b], u[b] / vw + band[b], color=line.get_color(),
-                             alpha=0.25, lw=0, label=what)
-    ax.axvline(0, color="0.6", lw=0.8)
-    ax.invert_yaxis()
-    ax.set_xlabel("velocity along the surface, down-slope, / ΩR")
-    ax.set_ylabel("depth below the free surface [mm]")
-    ax.set_title("line through the drum centre, normal to the free surface", fontsize=9)
-    ax.legend(fontsize=7)
+        ok = np.isfinite(p[:, 1]) & np.isfinite(p[:, 3]) & (p[:, 2] >= 0.5)
+        return p, ok
+    dem, dem_ok = profile("dem")
+    dem_err = dem[:, 5] / vw if dem.shape[1] > 5 else np.full(len(dem), np.nan)
+    for ax, members in zip(drum_axes_, panels):
+        b = dem_ok & np.isfinite(dem_err)
+        ax.fill_betweenx(1000 * dem[b, 1], dem[b, 3] / vw - dem_err[b], dem[b, 3] / vw + dem_err[b], color="0.6",
+                         alpha=0.5, lw=0, label="DEM ± statistical error")
+        ax.plot(dem[dem_ok, 3] / vw, 1000 * dem[dem_ok, 1], "k-", lw=2, label="DEM")
+        for k, name in enumerate(members):
+            p, ok = profile(f"cases/{name}")
+            (line,) = ax.plot(p[ok, 3] / vw, 1000 * p[ok, 1], "-" if k == 0 else "--", color="tab:blue" if k == 0 else "tab:orange",
+                              lw=1.4, label=name)
+            if k == 0 and f"mesh_series/{name}/centre_line_gci" in f:
+                band = f[f"mesh_series/{name}/centre_line_gci"][:].ravel()
+                m = ok & np.isfinite(band)
+                ax.fill_betweenx(1000 * p[m, 1], p[m, 3] / vw - band[m], p[m, 3] / vw + band[m], color=line.get_color(),
+                                 alpha=0.2, lw=0, label="± mesh band (GCI)")
+        ax.axvline(0, color="0.6", lw=0.8)
+        ax.set_title(members[0], fontsize=9)
+        ax.legend(fontsize=7, loc="lower right")
+    for k, ax in enumerate(drum_axes_):
+        if k + cols >= len(panels):  # the lowest panel of its column
+            ax.xaxis.set_tick_params(labelbottom=True)
+            ax.set_xlabel("velocity along the surface, down-slope, / ΩR")
+    axes[0, 0].invert_yaxis()
+    for ax in axes[:, 0]:
+        ax.set_ylabel("depth below the free surface [mm]")
+    fig.suptitle("line through the drum centre, normal to the free surface", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "centre_line_profiles.png"), dpi=110)
     plt.close(fig)
@@ -167,9 +192,9 @@ def mesh_bands(f, metrics, out):
     series = metrics.get("mesh_series", [])
     if not series:
         return False
-    fig, axes = plt.subplots(1, len(series), figsize=(5.6 * len(series), 4.2), squeeze=False)
+    fig, _, panels = panel_grid(len(series), 5.6, 4.2)
     I = f["dem/I"][:]
-    for ax, s in zip(axes[0], series):
+    for ax, s in zip(panels, series):
         fine = s["cases"][0]
         g = f[f"mesh_series/{fine}"]
         e, gci, dem, sig = f[f"cases/{fine}/error"][:], g["gci_velocity"][:], g["dem_error"][:], g["significant"][:]
@@ -186,7 +211,7 @@ def mesh_bands(f, metrics, out):
         ax.set_ylim(1e-4, 3 * top)  # a band far above every error (no convergence there) is cut
         ax.set_xlabel("I (DEM)")
         ax.set_ylabel("|U − v| / ΩR (finest mesh); bands")
-        ax.set_title(f"{fine}: meshes {', '.join(s['cases'])} (ratio {s['ratio']:g})", fontsize=9)
+        ax.set_title(f"{fine}: cellsPerBead {' / '.join(format(c, 'g') for c in s['cells_per_bead'])}", fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "mesh_bands.png"), dpi=110)

@@ -50,9 +50,26 @@ def write_pages(pages):
         os.replace(path + ".tmp", path)
 
 
-def fit_rows(path, other_norm=True):
-    """fits.json (compare fit) and its table: the fits in its stress norm, then (other_norm) in the other, labelled."""
-    fits = json.loads(read(path) or "{}")
+def surface_ratio(drum, wall_speed):
+    """A drum measure set's (compare's metrics.json `drum`) surface velocity / ΩR, None if unmeasured."""
+    v = drum.get("surface_velocity_m_s")
+    return None if v is None else v / wall_speed
+
+
+def layer_mm(drum):
+    """Its flowing-layer thickness [mm], None if unmeasured."""
+    v = drum.get("flowing_layer_thickness_m")
+    return None if v is None else 1000 * v
+
+
+def read_json(path):
+    """A JSON file's content, or {} if it cannot be read."""
+    return json.loads(read(path) or "{}")
+
+
+def fit_rows(fits, other_norm=True):
+    """The table of a fits.json (compare fit, as read): the fits in its stress norm, then
+    (other_norm) in the other, labelled."""
     rows = []
     sets = [(fits.get("stress_norm_definition", "SPEC's"), fits.get("laws", {}))]
     if other_norm and "other_norm" in fits:
@@ -65,7 +82,7 @@ def fit_rows(path, other_norm=True):
                 continue
             params = ", ".join(f"{k} = {fmt(p['value'], '.4g')} ± {fmt(p['std_error'], '.2g')}" for k, p in r["parameters"].items())
             rows.append([label, params, fmt(r["rmse"], ".3g"), str(r["bins"])])
-    return fits, rows
+    return rows
 
 
 def continuum_rows(folder):

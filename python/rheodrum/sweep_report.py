@@ -5,21 +5,21 @@ drums (continuum/rpmNN/*) and compare at each speed (report/compare/rpmNN: metri
 
     scripts/sweep-report OUT [--case DIR] [--mode quick|reduced|case] [--started EPOCH]
 
-The regions and classes are compare's (compare.h5's `region` and `posedness_dem` with their code
-lists, named in the files' `values` attributes); the ill-posed fraction is compare's
-`illposed_fraction` of each case's law on the DEM's bed.
+The regions are compare's (compare.h5's `dem/region`, its codes read by name from the `values`
+attribute), the errors by region and class (on the DEM's I) and the ill-posed fraction of the
+DEM's bed compare's metrics.json.
 """
 import argparse
 import glob
 import html
-import json
 import os
 import re
 import time
 
 import numpy as np
 
-from rheodrum.report_tables import continuum_rows, fit_rows, fmt, read, stages, table_html, table_md, write_pages
+from rheodrum.report_tables import (continuum_rows, fit_rows, fmt, layer_mm, read, read_json, stages, surface_ratio,
+                                   table_html, table_md, write_pages)
 
 REGIONS = ("flowing layer", "rising bed", "creeping zone")
 METRIC_REGION = {"flowing layer": "flowing", "rising bed": "rising", "creeping zone": "creeping"}
@@ -56,20 +56,10 @@ def dem_speed(out, group, h5):
         for name in REGIONS:
             inside = valid & (region == names[name]) & np.isfinite(theta)
             row[f"theta_{METRIC_REGION[name]}"] = float(np.median(theta[inside])) if inside.any() else None
-        finite = valid & (region >= 0) & np.isfinite(ratio)
+        finite = valid & np.isin(region, [names[n] for n in REGIONS]) & np.isfinite(ratio)
         row["compressibility_p95"] = float(np.percentile(ratio[finite], 95)) if finite.any() else None
         row["compressibility_max"] = float(np.max(ratio[finite])) if finite.any() else None
     return row
-
-
-def surface_ratio(d, wall):
-    v = d.get("surface_velocity_m_s")
-    return None if v is None else v / wall
-
-
-def layer_mm(d):
-    v = d.get("flowing_layer_thickness_m")
-    return None if v is None else 1000 * v
 
 
 def trend_figures(out, speeds, metrics, fits):
@@ -128,7 +118,9 @@ def trend_figures(out, speeds, metrics, fits):
     for law in known:
         y = [m["cases"][0]["illposed_fraction"].get(law, {}).get("dem_bed", np.nan) if m else np.nan
              for m in (metrics.get(s["group"]) for s in speeds)]
-        ax.plot(rpm, 100 * np.array(y, dtype=float), "o-", label=law)
+        y = 100 * np.array(y, dtype=float)
+        never = np.nanmax(y, initial=0) == 0  # several such laws draw one line: say so in the legend
+        ax.plot(rpm, y, "o-" if not never else ":", label=f"{law} (0 at every speed)" if never else law)
     ax.set_xlabel("rpm")
     ax.set_ylabel("% of the DEM's bed")
     ax.set_title("where each law (pooled fit) is ill-posed on the DEM's I", fontsize=10)
@@ -171,12 +163,12 @@ def main():
         speeds = [dem_speed(out, g, h5) for g in groups]
     metrics = {}
     for s in speeds:
-        m = json.loads(read(os.path.join(out, "report/compare", s["group"], "metrics.json")) or "{}")
+        m = read_json(os.path.join(out, "report/compare", s["group"], "metrics.json"))
         if m:
             metrics[s["group"]] = m
-    fits = {"pooled": json.loads(read(os.path.join(out, "report/fits/fits.json")) or "{}")}
+    fits = {"pooled": read_json(os.path.join(out, "report/fits/fits.json"))}
     for s in speeds:
-        fits[s["group"]] = json.loads(read(os.path.join(out, "report/fits", s["group"], "fits.json")) or "{}")
+        fits[s["group"]] = read_json(os.path.join(out, "report/fits", s["group"], "fits.json"))
     trend_figures(out, speeds, metrics, fits)
 
     # Per speed, the DEM.
@@ -202,9 +194,7 @@ def main():
     fit_header = ["bins of", "law", "coefficients ± standard error", "rmse", "bins"]
     fit_table = []
     for label, key in [("all speeds", "pooled")] + [(f"{s['rpm']:g} rpm", s["group"]) for s in speeds]:
-        path = os.path.join(out, "report/fits", "" if key == "pooled" else key, "fits.json")
-        _, rows = fit_rows(path, other_norm=key == "pooled")
-        fit_table += [[label] + r for r in rows]
+        fit_table += [[label] + r for r in fit_rows(fits[key], other_norm=key == "pooled")]
     norm = fits["pooled"].get("stress_norm_definition", "SPEC's")
 
     # Per speed and law, the continuum against the DEM.
