@@ -146,12 +146,26 @@ std::vector<SweepSpeed> sweep_speeds(const std::string& case_path, const std::ve
   return speeds;
 }
 
+// The particle-steps of the speeds from `from` on: least (every until-steady spin-up at its
+// minimum) and most (at its limit).
+struct SweepSteps {
+  double least = 0, most = 0;
+};
+SweepSteps particle_steps(const std::vector<SweepSpeed>& speeds, std::size_t from) {
+  const auto n = static_cast<double>(speeds.front().c.resolved_bead_count());
+  SweepSteps r;
+  for (std::size_t k = from; k < speeds.size(); ++k)
+    r.least += n * static_cast<double>(speeds[k].least_steps()), r.most += n * static_cast<double>(speeds[k].most_steps());
+  return r;
+}
+
 // `dem sweep --dry-run`: what the sweep would run, and how long at a given speed.
 int sweep_plan(const std::string& case_path, const std::vector<std::string>& overrides, const std::string& out,
                double rate) {
   const std::vector<SweepSpeed> speeds = sweep_speeds(case_path, overrides);
   const auto n = static_cast<double>(speeds.front().c.resolved_bead_count());
-  double total = 0, longest = 0;  // longest: every until-steady spin-up to its limit
+  const SweepSteps all = particle_steps(speeds, 0);
+  const double total = all.least, longest = all.most;
   std::printf("%-10s %12s %12s %12s %16s\n", "speed", "settle", "spin-up", "sampling", "particle-steps");
   for (const SweepSpeed& s : speeds) {
     const Phases& p = s.plan.phases;
@@ -161,8 +175,6 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
                 s.c.spinup_until_steady
                     ? (" (spin-up until steady: up to " + std::to_string(s.plan.spinup_max) + ")").c_str()
                     : "");
-    total += ps;
-    longest += n * static_cast<double>(s.most_steps());
   }
   const bool range = longest > total;
   std::printf("total: %.4g particle-steps (%lld beads)", total, static_cast<long long>(n));
@@ -196,11 +208,7 @@ void run_sweep(const CommonOptions& o) {
     const std::string dir = o.out_dir + "/" + run_group_name(s.rpm);
     const bool finished = std::filesystem::exists(dir + "/" + final_file);
     if (!o.quiet && !(o.resume && finished)) {
-      double least = 0, most = 0;
-      for (std::size_t j = k; j < speeds.size(); ++j) {
-        least += n * static_cast<double>(speeds[j].least_steps());
-        most += n * static_cast<double>(speeds[j].most_steps());
-      }
+      const auto [least, most] = particle_steps(speeds, k);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const double rate = done_particle_steps > 0 ? done_particle_steps / secs : logged;
       std::fprintf(stderr, "sweep: speed %zu of %zu, %g rpm in %s", k + 1, speeds.size(), s.rpm, dir.c_str());
