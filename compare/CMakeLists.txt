@@ -7,8 +7,7 @@ target_link_libraries(rheodrum_compare PUBLIC rheodrum_data Eigen3::Eigen PRIVAT
 
 add_executable(compare src/main.cpp)
 target_link_libraries(compare PRIVATE rheodrum_compare CLI11::CLI11)
-target_compile_definitions(compare PRIVATE RHEODRUM_COMPARE_PYTHON_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python"
-                                          RHEODRUM_PYTHON_PACKAGE_DIR="${PROJECT_SOURCE_DIR}/python/rheodrum")
+target_compile_definitions(compare PRIVATE RHEODRUM_PYTHON_PACKAGE_DIR="${PROJECT_SOURCE_DIR}/python/rheodrum")
 install(TARGETS compare RUNTIME DESTINATION bin)
 
 # stability: numerical growth rates of the linearised mu(I) equations, with PETSc/SLEPc

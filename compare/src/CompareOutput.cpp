@@ -168,6 +168,7 @@ void write_compare_h5(const Comparison& c, const string& path) {
     f.attribute("/", "format", string("rheodrum-compare"));
     f.attribute("/", "dem_run", d.name);
     f.attribute("/", "wall_speed", d.wall_speed());
+    f.attribute("/", "bed_occupancy", kBedOccupancy);
     f.attribute("/", "omega", d.omega);
     f.attribute("/", "drum_radius", d.drum_radius);
     f.create_group("grid");
@@ -176,7 +177,7 @@ void write_compare_h5(const Comparison& c, const string& path) {
     f.create_group("dem");
     std::vector<double> region(c.region.begin(), c.region.end()), valid(d.valid.begin(), d.valid.end());
     f.write("dem/region", region, {ny, nx});
-    f.attribute("dem/region", "values", string("-1 outside the valid bed, 0 flowing layer, 1 rising bed, 2 creeping zone"));
+    f.attribute("dem/region", "values", string(kRegionCodes));
     f.write("dem/valid", valid, {ny, nx});
     f.write("dem/v", d.v, {ny, nx, 3});
     f.write("dem/phi", d.phi, {ny, nx});
@@ -204,7 +205,7 @@ void write_compare_h5(const Comparison& c, const string& path) {
       for (const auto& [name, cls] : {std::pair<string, const std::vector<int>*>{"posedness_dem", &k.posedness_dem},
                                       {"posedness_continuum", &k.posedness_continuum}}) {
         f.write(g + "/" + name, std::vector<double>(cls->begin(), cls->end()), {ny, nx});
-        f.attribute(g + "/" + name, "values", string("-1 unclassified, 0 well-posed, 1 ill-posed and unregularised, 2 regularised"));
+        f.attribute(g + "/" + name, "values", string(kPosednessCodes));
       }
       write_profile(f, g, k.metrics);
     }
@@ -271,8 +272,8 @@ string compare_summary(const Comparison& c) {
   return o.str();
 }
 
-void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const ContinuumCells& c,
-                          const string& path) {
+void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const std::vector<int>& region,
+                          const ContinuumCells& c, const string& path) {
   const std::size_t ny = g.ny(), nx = g.nx();
   {
     Hdf5File f = Hdf5File::create(path + ".tmp");
@@ -285,6 +286,7 @@ void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const Dru
     f.attribute("/", "angle_deg", m.angle_deg);
     f.attribute("/", "surface_velocity", m.surface_velocity);
     f.attribute("/", "layer_thickness", m.layer_thickness);
+    f.attribute("/", "bed_occupancy", kBedOccupancy);
     f.create_group("grid");
     f.write("grid/x_edges", g.x_edges, g.x_edges.size(), 1);
     f.write("grid/y_edges", g.y_edges, g.y_edges.size(), 1);
@@ -298,7 +300,9 @@ void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const Dru
     if (own != c.coefficients.end()) law = make_law(c.law, own->second);
     for (std::size_t b = 0; b < cls.size(); ++b) cls[b] = s.alpha[b] > 0 ? posedness(law, s.C[b], s.regularised[b]) : kUnclassified;
     f.write("posedness", cls, {ny, nx});
-    f.attribute("posedness", "values", string("-1 unclassified, 0 well-posed, 1 ill-posed and unregularised, 2 regularised"));
+    f.attribute("posedness", "values", string(kPosednessCodes));
+    f.write("region", std::vector<double>(region.begin(), region.end()), {ny, nx});  // the flow's own, on its bed
+    f.attribute("region", "values", string(kRegionCodes));
   }
   commit_file(path + ".tmp", path);
 }

@@ -8,14 +8,7 @@
 
 namespace rheodrum {
 
-const char* region_name(int r) {
-  switch (r) {
-    case kFlowing: return "flowing";
-    case kRising: return "rising";
-    case kCreeping: return "creeping";
-    default: return "outside";
-  }
-}
+const char* const kPosednessCodes = "-1 unclassified, 0 well-posed, 1 ill-posed and unregularised, 2 regularised";
 
 const char* posedness_name(int p) {
   switch (p) {
@@ -66,22 +59,6 @@ ErrorStats error_stats(const std::vector<double>& e) {
 
 namespace {
 
-std::vector<int> classify(const DemRun& d, const DrumMetrics& m, double rigid_tol) {
-  std::vector<int> r(d.grid.size(), kOutside);
-  const double vw = d.wall_speed();
-  for (std::size_t j = 0; j < d.grid.ny(); ++j)
-    for (std::size_t i = 0; i < d.grid.nx(); ++i) {
-      const std::size_t b = j * d.grid.nx() + i;
-      if (d.valid[b] != 1) continue;
-      const double x = d.grid.x(i), y = d.grid.y(j);
-      const double* v = &d.v[3 * b];
-      const double s = std::hypot(v[0] + d.omega * y, v[1] - d.omega * x) / vw;
-      const double down = v[0] * m.t_down[0] + v[1] * m.t_down[1];
-      r[b] = s < rigid_tol ? kRising : (down > 0 ? kFlowing : kCreeping);
-    }
-  return r;
-}
-
 std::vector<double> select(const std::vector<double>& e, const std::vector<int>& keep) {
   std::vector<double> out;
   for (std::size_t b = 0; b < e.size(); ++b)
@@ -108,7 +85,7 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     v->assign(nb, NAN);
   k.posedness_dem.assign(nb, kUnclassified), k.posedness_continuum.assign(nb, kUnclassified);
   for (std::size_t b = 0; b < nb; ++b) {
-    const bool dem_bed = d.valid[b] == 1, foam_bed = k.bins.alpha[b] >= c.options.bed_alpha;
+    const bool dem_bed = d.valid[b] == 1, foam_bed = k.bins.alpha[b] >= kBedOccupancy;
     if (dem_bed && !foam_bed) ++k.dem_bed_without_continuum;
     if (dem_bed && d.I[b] > 0) k.C_dem[b] = law.wellposedness(d.I[b]);
     if (foam_bed && k.bins.I[b] > 0) k.C_continuum[b] = law.wellposedness(k.bins.I[b]);
@@ -156,7 +133,7 @@ CaseComparison compare_case(const Comparison& c, const ContinuumCells& cells) {
     std::size_t dem_n = 0, dem_ill = 0, foam_n = 0, foam_ill = 0;
     for (std::size_t b = 0; b < nb; ++b) {
       if (d.valid[b] == 1 && d.I[b] > 0) ++dem_n, dem_ill += posedness(l, l.wellposedness(d.I[b]), 0.0) == kIllposedUnregularised;
-      if (k.bins.alpha[b] >= c.options.bed_alpha && k.bins.I[b] > 0)
+      if (k.bins.alpha[b] >= kBedOccupancy && k.bins.I[b] > 0)
         ++foam_n, foam_ill += posedness(l, l.wellposedness(k.bins.I[b]), k.bins.regularised[b]) == kIllposedUnregularised;
     }
     if (dem_n) li.dem_fraction = static_cast<double>(dem_ill) / static_cast<double>(dem_n);
@@ -172,7 +149,9 @@ Comparison compare_runs(DemRun dem, const std::vector<ContinuumCells>& cases, co
   c.dem = std::move(dem);
   c.options = o;
   c.dem_metrics = drum_metrics(dem_flow(c.dem), o.span, o.rigid_tol);
-  c.region = classify(c.dem, c.dem_metrics, o.rigid_tol);
+  std::vector<char> valid(c.dem.valid.size());
+  for (std::size_t b = 0; b < valid.size(); ++b) valid[b] = c.dem.valid[b] == 1;
+  c.region = classify_regions(dem_flow(c.dem), c.dem_metrics, valid, o.rigid_tol);
   for (const ContinuumCells& cells : cases) {
     check_same_drum(c.dem, cells);
     c.cases.push_back(compare_case(c, cells));

@@ -16,17 +16,10 @@
 
 namespace rheodrum {
 
-// Regions from the DEM velocity (see docs/compare.md): with s = |v − Ω e_z × r| / ΩR,
-// rising bed: s < rigid_tol (moves with the drum); flowing layer: s ≥ rigid_tol and moving
-// down-slope; creeping zone: s ≥ rigid_tol and not moving down-slope (slipping against the drum,
-// at the bottom and under the layer).
-enum Region : int { kOutside = -1, kFlowing = 0, kRising = 1, kCreeping = 2 };
-const char* region_name(int r);
-
+// The regions of the comparison are the DEM's (classify_regions on its valid bins).
 struct CompareOptions {
   double rigid_tol = 0.1;  // drum-frame speed / ΩR below which the bed moves with the drum
   double span = 0.6;       // free-surface line fitted over |x| < span·R
-  double bed_alpha = 0.5;  // continuum bins with α ≥ this are bed
 };
 
 struct ErrorStats {
@@ -41,6 +34,7 @@ ErrorStats error_stats(const std::vector<double>& e);
 // of the others). The regularisation is the continuum's, so the class on the DEM's I is too.
 enum Posedness : int { kUnclassified = -1, kWellposed = 0, kIllposedUnregularised = 1, kRegularised = 2 };
 const char* posedness_name(int p);
+extern const char* const kPosednessCodes;  // the codes and their names, as compare's HDF5 files label them
 bool bin_regularised(double regularised_fraction);  // any regularised material in the bin
 int posedness(double C, double regularised_fraction);
 int posedness(const RuntimeLaw& law, double C, double regularised_fraction);  // with the law's bounded_short_waves

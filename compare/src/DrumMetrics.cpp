@@ -46,10 +46,10 @@ DrumMetrics drum_metrics(const BinnedFlow& f, double span, double rigid_tol) {
     if (std::abs(g.x(i)) > span * f.drum_radius) continue;
     for (std::size_t j = ny; j-- > 0;) {
       const double o = f.occupancy[j * nx + i];
-      if (o < 0.5) continue;
+      if (o < kBedOccupancy) continue;
       if (j + 1 < ny) {
         const double above = f.occupancy[(j + 1) * nx + i];
-        m.surface_y.push_back(g.y(j) + (g.y(j + 1) - g.y(j)) * (o - 0.5) / (o - above));
+        m.surface_y.push_back(g.y(j) + (g.y(j + 1) - g.y(j)) * (o - kBedOccupancy) / (o - above));
         m.surface_x.push_back(g.x(i));
       }
       break;
@@ -88,8 +88,8 @@ DrumMetrics drum_metrics(const BinnedFlow& f, double span, double rigid_tol) {
   std::size_t top = m.profile.size();
   for (std::size_t k = 1; k < m.profile.size(); ++k) {
     const double a = m.profile[k - 1].occupancy, b = m.profile[k].occupancy;
-    if (!std::isnan(a) && !std::isnan(b) && a < 0.5 && b >= 0.5) {
-      m.surface_s = m.profile[k - 1].s + (m.profile[k].s - m.profile[k - 1].s) * (0.5 - a) / (b - a);
+    if (!std::isnan(a) && !std::isnan(b) && a < kBedOccupancy && b >= kBedOccupancy) {
+      m.surface_s = m.profile[k - 1].s + (m.profile[k].s - m.profile[k - 1].s) * (kBedOccupancy - a) / (b - a);
       top = k;
       break;
     }
@@ -102,13 +102,42 @@ DrumMetrics drum_metrics(const BinnedFlow& f, double span, double rigid_tol) {
   for (std::size_t k = top; k < m.profile.size(); ++k) {
     bool rigid_below = true;
     for (std::size_t q = k; q < m.profile.size() && rigid_below; ++q)
-      if (m.profile[q].occupancy >= 0.5 && std::abs(m.profile[q].u_down_drum) > tol) rigid_below = false;
+      if (m.profile[q].occupancy >= kBedOccupancy && std::abs(m.profile[q].u_down_drum) > tol) rigid_below = false;
     if (rigid_below) {
       m.equilibrium_depth = m.profile[k].depth;
       break;
     }
   }
   return m;
+}
+
+const char* region_name(int r) {
+  switch (r) {
+    case kFlowing: return "flowing";
+    case kRising: return "rising";
+    case kCreeping: return "creeping";
+    default: return "outside";
+  }
+}
+
+const char* const kRegionCodes = "-1 outside the valid bed, 0 flowing layer, 1 rising bed, 2 creeping zone";
+
+std::vector<int> classify_regions(const BinnedFlow& f, const DrumMetrics& m, const std::vector<char>& in_bed,
+                                  double rigid_tol) {
+  const BinGrid& g = *f.grid;
+  std::vector<int> r(g.size(), kOutside);
+  const double vw = std::abs(f.omega) * f.drum_radius;
+  for (std::size_t j = 0; j < g.ny(); ++j)
+    for (std::size_t i = 0; i < g.nx(); ++i) {
+      const std::size_t b = j * g.nx() + i;
+      const double* v = &f.v[3 * b];
+      if (!in_bed[b] || !std::isfinite(v[0]) || !std::isfinite(v[1])) continue;
+      const double x = g.x(i), y = g.y(j);
+      const double s = std::hypot(v[0] + f.omega * y, v[1] - f.omega * x) / vw;
+      const double down = v[0] * m.t_down[0] + v[1] * m.t_down[1];
+      r[b] = s < rigid_tol ? kRising : (down > 0 ? kFlowing : kCreeping);
+    }
+  return r;
 }
 
 }  // namespace rheodrum

@@ -8,6 +8,10 @@
 
 namespace rheodrum {
 
+// A bin is bed where its occupancy (the continuum's α, the DEM's φ/φ_bed) is at least this; the
+// free surface is where the occupancy crosses it.
+constexpr double kBedOccupancy = 0.5;
+
 struct BinnedFlow {
   const BinGrid* grid;
   std::vector<double> occupancy;  // 1 in the bed, 0 in the air (φ/φ_bed for the DEM, α for the continuum)
@@ -40,5 +44,15 @@ struct DrumMetrics {
 
 // span: the surface line is fitted over |x| < span·R; rigid_tol as in equilibrium_depth.
 DrumMetrics drum_metrics(const BinnedFlow& f, double span = 0.6, double rigid_tol = 0.1);
+
+// Regions of a flow's bins (SPEC §7, docs/compare.md): with s = |v − Ω e_z × r| / ΩR,
+// rising bed: s < rigid_tol (moves with the drum); flowing layer: s ≥ rigid_tol and moving
+// down-slope (along m's t_down); creeping zone: the rest (slipping against the drum, at the
+// bottom and under the layer). Bins outside `in_bed` are kOutside.
+enum Region : int { kOutside = -1, kFlowing = 0, kRising = 1, kCreeping = 2 };
+const char* region_name(int r);
+extern const char* const kRegionCodes;  // the codes and their names, as compare's HDF5 files label them
+std::vector<int> classify_regions(const BinnedFlow& f, const DrumMetrics& m, const std::vector<char>& in_bed,
+                                  double rigid_tol);
 
 }  // namespace rheodrum

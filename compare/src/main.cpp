@@ -66,7 +66,8 @@ ContinuumCells export_case(const std::string& dir, const std::string& cells_h5, 
 
 // `compare drum CASE`: the drum-scale measures of one continuum case on its own, on bins of the
 // homogeniser's rule — the same code that measures the DEM in a comparison.
-int continuum_drum(const std::string& dir, int times, double bin_d, const std::string& fields_h5) {
+int continuum_drum(const std::string& dir, int times, double bin_d, const std::string& fields_h5, const std::string& json,
+                   const CompareOptions& o) {
   const std::string tmp = (std::filesystem::temp_directory_path() / ("rheodrum-cells-" + std::to_string(getpid()) + ".h5")).string();
   ContinuumCells c;
   try {
@@ -81,16 +82,29 @@ int continuum_drum(const std::string& dir, int times, double bin_d, const std::s
   for (std::size_t k = 0; k <= bins.nx(); ++k) g.x_edges.push_back(bins.origin() + static_cast<double>(k) * bins.width());
   g.y_edges = g.x_edges;
   const SampledContinuum s = sample_onto_bins(c, g);
-  const DrumMetrics m = drum_metrics({&g, s.alpha, s.U, c.omega, c.drum_radius});
+  const BinnedFlow flow{&g, s.alpha, s.U, c.omega, c.drum_radius};
+  const DrumMetrics m = drum_metrics(flow, o.span, o.rigid_tol);
   double fastest = 0;
   for (std::size_t k = 0; k < c.n; ++k)
-    if (c.alpha[k] >= 0.5) fastest = std::max(fastest, std::hypot(c.alpha_U[3 * k], c.alpha_U[3 * k + 1]) / c.alpha[k]);
+    if (c.alpha[k] >= kBedOccupancy) fastest = std::max(fastest, std::hypot(c.alpha_U[3 * k], c.alpha_U[3 * k + 1]) / c.alpha[k]);
   const double vw = c.omega * c.drum_radius;
-  if (!fields_h5.empty()) write_drum_fields_h5(g, s, m, c, fields_h5);
+  if (!fields_h5.empty()) {
+    std::vector<char> bed(s.alpha.size());
+    for (std::size_t b = 0; b < bed.size(); ++b) bed[b] = s.alpha[b] >= kBedOccupancy;
+    write_drum_fields_h5(g, s, m, classify_regions(flow, m, bed, o.rigid_tol), c, fields_h5);
+  }
   std::printf("%s (t = %g s): angle of repose %.1f deg, surface velocity %.4f m/s down-slope (%.2f x the wall speed), "
               "flowing layer %.1f mm, equilibrium surface %.1f mm deep; fastest granular cell %.2f x the wall speed\n",
               dir.c_str(), c.times.back(), m.angle_deg, m.surface_velocity, m.surface_velocity / vw,
               1e3 * m.layer_thickness, 1e3 * m.equilibrium_depth, fastest / vw);
+  if (!json.empty())
+    write_text(json, "{\"case\": " + json_string(dir) + ", \"time_first\": " + json_number(c.times.front()) +
+                         ", \"time_last\": " + json_number(c.times.back()) + ", \"cells\": " + std::to_string(c.n) +
+                         ", \"wall_speed_m_s\": " + json_number(vw) + ", \"angle_of_repose_deg\": " +
+                         json_number(m.angle_deg) + ", \"surface_velocity_m_s\": " + json_number(m.surface_velocity) +
+                         ", \"flowing_layer_thickness_m\": " + json_number(m.layer_thickness) +
+                         ", \"equilibrium_depth_m\": " + json_number(m.equilibrium_depth) +
+                         ", \"fastest_granular_over_wall\": " + json_number(fastest / vw) + "}\n");
   return 0;
 }
 
@@ -132,7 +146,7 @@ int compare_dem_continuum(const CompareArgs& a) {
   write_text(a.out + "/metrics.json", metrics_json(c, dem_h5));
   std::printf("%s", compare_summary(c).c_str());
   std::printf("written: %s/metrics.json, %s/compare.h5\n", a.out.c_str(), a.out.c_str());
-  if (a.figures) run_program({std::string(RHEODRUM_COMPARE_PYTHON_DIR) + "/compare_report.py", a.out});
+  if (a.figures) run_program({std::string(RHEODRUM_PYTHON_PACKAGE_DIR) + "/compare_report.py", a.out});
   return 0;
 }
 }  // namespace
@@ -178,12 +192,15 @@ int main(int argc, char** argv) {
   CLI::App* drumc = app.add_subcommand("drum", "Drum-scale measures of one continuum case or DEM run (angle, surface velocity, layer)");
   drumc->add_option("case", drum_case, "OpenFOAM drum case directory, or dem.h5")->required();
   drumc->add_option("--run", drum_run, "dem.h5: the run (group, e.g. rpm22); default: the only one");
-  drumc->add_option("--json", drum_json, "dem.h5: also write the measures to this file");
+  drumc->add_option("--json", drum_json, "Also write the measures to this file");
   drumc->add_option("--span", ca.options.span, "Fit the free surface over |x| < span R")
       ->check(CLI::Range(0.1, 0.95))->capture_default_str();
   drumc->add_option("--times", drum_times, "Average over the last N write times")->check(CLI::PositiveNumber)->capture_default_str();
   drumc->add_option("--bin", drum_bin, "Bin size in bead diameters")->check(CLI::Range(0.5, 20.0))->capture_default_str();
-  drumc->add_option("--fields", drum_fields, "Also write the fields on the bins (alpha, U, p, I, regularised, C, posedness) to this HDF5 file");
+  drumc->add_option("--rigid-tol", ca.options.rigid_tol, "Drum-frame speed / wall speed below which the bed moves with the drum")
+      ->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  drumc->add_option("--fields", drum_fields,
+                    "Also write the fields on the bins (alpha, U, p, I, regularised, C, posedness, region) to this HDF5 file");
   // Only the first argument names a subcommand: a case directory called fit or drum is a case.
   const std::string first = argc > 1 ? argv[1] : "";
   if (first != "fit" && first != "drum") {
@@ -195,7 +212,7 @@ int main(int argc, char** argv) {
   if (drumc && drumc->parsed()) {
     try {
       if (std::filesystem::is_regular_file(drum_case)) return dem_drum(drum_case, drum_run, ca.options, drum_json);
-      return continuum_drum(drum_case, drum_times, drum_bin, drum_fields);
+      return continuum_drum(drum_case, drum_times, drum_bin, drum_fields, drum_json, ca.options);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "compare: error: %s\n", e.what());
       return 1;

@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import time
 
+from rheodrum.compare_codes import REGIONS, masks
 from rheodrum.foam_case import write_atomic
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
@@ -61,28 +62,39 @@ def run_one(job):
                steady_at=float(steady.group(1)) if steady else None,
                last_energy_change_pct=float(changes[-1][0]) if changes else None,
                last_centre_change_pct=float(changes[-1][1]) if changes else None)
-    drum = re.search(r"angle of repose ([0-9.]+) deg, surface velocity ([-0-9.]+) m/s down-slope \(([-0-9.]+) x.*"
-                     r"flowing layer ([0-9.na]+) mm.*fastest granular cell ([0-9.]+) x",
-                     open(os.path.join(work, "allrun.out"), encoding="utf-8").read())
+    drum = read_drum_json(os.path.join(work, "drum.json"))
     if drum:
-        job.update(angle_deg=float(drum.group(1)), surface_velocity_over_wall=float(drum.group(3)),
-                   layer_mm=float(drum.group(4)) if drum.group(4) != "nan" else None,
-                   fastest_over_wall=float(drum.group(5)))
+        layer, surface = drum["flowing_layer_thickness_m"], drum["surface_velocity_m_s"]
+        job.update(angle_deg=drum["angle_of_repose_deg"], layer_mm=1e3 * layer if layer is not None else None,
+                   surface_velocity_over_wall=surface / drum["wall_speed_m_s"] if surface is not None else None,
+                   fastest_over_wall=drum["fastest_granular_over_wall"])
     return job
+
+
+def read_drum_json(path):
+    """`compare drum CASE --json`'s measures (null where a measure is undefined), or None."""
+    import json
+    if not os.path.exists(path):
+        return None
+    with open(path, encoding="utf-8") as fh:
+        return json.load(fh)
 
 
 
 
 def bin_fields(work, times=4, name="fields.h5"):
     """The run's last `times` writes averaged on the homogeniser's 2.5 d bins (compare drum --fields):
-    a dict of arrays (alpha, U, I, regularised, x, y) and the drum-scale measures."""
+    a dict of arrays (alpha, U, I, regularised, posedness, region, x, y), the regions' masks by
+    compare's names ("regions"), the bed's occupancy threshold and the drum-scale measures."""
     import h5py
     import numpy as np
     path = os.path.join(work, name)
     subprocess.run([os.path.join(ROOT, "build/compare/compare"), "drum", work, "--times", str(times), "--fields", path],
                    check=True, capture_output=True)
     with h5py.File(path, "r") as f:
-        out = {k: f[k][:] for k in ("alpha", "U", "I", "regularised", "posedness")}
+        out = {k: f[k][:] for k in ("alpha", "U", "I", "regularised", "posedness", "region")}
+        out["regions"] = masks(f["region"], REGIONS)
+        out["posedness_masks"] = masks(f["posedness"])
         out.update({k: float(v) for k, v in f.attrs.items() if k not in ("format", "case", "law")})
         xe, ye = f["grid/x_edges"][:].ravel(), f["grid/y_edges"][:].ravel()
     out["x"], out["y"] = np.meshgrid(0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1]))
@@ -95,27 +107,15 @@ def drum_omega(work):
     return float(re.search(r"^omega\s+([^;]+);", text, flags=re.M).group(1))
 
 
-def zones(fields, omega, rigid_tol=0.1):
-    """Bins of the bed (alpha >= 0.9) by what they do: rigid (drum-frame speed < rigid_tol ΩR, as
-    compare's equilibrium surface), flowing (moving down the slope, against the drum, in the lab
-    frame) and creeping (the rest: below the layer, slipping back relative to the drum)."""
-    import numpy as np
-    x, y, U = fields["x"], fields["y"], fields["U"]
-    bed = fields["alpha"] >= 0.9
-    wall = np.hypot(x, y).max() * omega
-    drum = np.stack([-omega * y, omega * x], axis=-1)
-    slip = np.linalg.norm(U[..., :2] - drum, axis=-1) / max(wall, 1e-30)
-    # Down the slope is against the drum's motion at the surface: u . (Ω × x) < 0 there.
-    against = (U[..., 0] * drum[..., 0] + U[..., 1] * drum[..., 1]) < 0
-    rigid = bed & (slip < rigid_tol)
-    flowing = bed & against & ~rigid
-    return {"rigid": rigid, "flowing": flowing, "creeping": bed & ~rigid & ~flowing}
+def bed(fields):
+    """The bins that are bed by compare's rule (α at least its bed occupancy)."""
+    return fields["alpha"] >= fields["bed_occupancy"]
 
 
 def l2_difference(a, b):
     """rms difference of the mean velocity between two runs on the same bins, over the bins that
-    are bed (alpha >= 0.9) in both, relative to the wall speed."""
+    are bed in both, relative to the wall speed."""
     import numpy as np
-    both = (a["alpha"] >= 0.9) & (b["alpha"] >= 0.9)
+    both = bed(a) & bed(b)
     d2 = ((a["U"][..., :2] - b["U"][..., :2]) ** 2).sum(-1)
     return float(np.sqrt(d2[both].mean()) / a["wall_speed"]) if both.any() else None

@@ -18,17 +18,12 @@ import time
 
 import numpy as np
 
+from rheodrum.compare_codes import REGIONS, codes
 from rheodrum.report_tables import (continuum_rows, fit_rows, fmt, layer_mm, read, read_json, stages, surface_ratio,
                                    table_html, table_md, write_pages)
 
-REGIONS = ("flowing layer", "rising bed", "creeping zone")
 METRIC_REGION = {"flowing layer": "flowing", "rising bed": "rising", "creeping zone": "creeping"}
 CLASSES = (("wellposed", "well-posed"), ("illposed_unregularised", "ill-posed, unregularised"), ("regularised", "regularised"))
-
-
-def codes(values):
-    """A code list attribute ('-1 outside the valid bed, 0 flowing layer, ...') as {name: code}."""
-    return {name.strip(): int(code) for code, name in re.findall(r"(-?\d+) ([^,]+)", values)}
 
 
 def speed_of(group):
@@ -49,7 +44,7 @@ def dem_speed(out, group, h5):
         import h5py
         with h5py.File(cmp_h5, "r") as c:
             region = np.asarray(c["dem/region"])
-            names = codes(c["dem/region"].attrs["values"])
+            names = codes(c["dem/region"])
         theta = np.asarray(g["theta"])
         ratio = np.asarray(g["compressibility_ratio"])
         valid = np.asarray(g["valid"]) == 1

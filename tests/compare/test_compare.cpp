@@ -167,6 +167,47 @@ TEST(Compare, AnOffsetInOneRegionIsFoundThereOnly) {
   EXPECT_LT(k.by_region.at("creeping").rms, 1e-12);
 }
 
+// One rule of regions for any flow on the bins: the synthetic drum's rising bed is where it was
+// built turning with the drum, its top is the flowing layer, the air and bins without a velocity
+// are outside; and the same flow as a continuum (occupancy α = φ/φ_bed, bed at kBedOccupancy)
+// gets the DEM comparison's regions bin for bin.
+TEST(Compare, RegionsAreOneRuleForTheDemAndTheContinuum) {
+  DemRun d = synthetic_dem();
+  const Comparison c = compare_runs(d, {});
+  const double slope = std::tan(M_PI / 6), y0 = -0.012;  // synthetic_dem's surface
+  const std::size_t n = d.grid.nx();
+  std::size_t flowing = 0, rising = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t b = j * n + i;
+      const double depth = (y0 + slope * d.grid.x(i) - d.grid.y(j)) * std::cos(M_PI / 6);
+      if (d.valid[b] != 1) {
+        EXPECT_EQ(c.region[b], kOutside) << b;
+      } else if (depth >= 0.0225) {
+        EXPECT_EQ(c.region[b], kRising) << "depth " << depth;
+        ++rising;
+      } else if (depth < 0.005) {
+        EXPECT_EQ(c.region[b], kFlowing) << "depth " << depth;
+        ++flowing;
+      }
+    }
+  EXPECT_GT(rising, 20u);
+  EXPECT_GT(flowing, 5u);
+  BinnedFlow continuum{&d.grid, {}, d.v, d.omega, d.drum_radius};
+  std::vector<char> bed;
+  for (double phi : d.phi) {
+    continuum.occupancy.push_back(phi / d.bed_packing_fraction);
+    bed.push_back(continuum.occupancy.back() >= kBedOccupancy);
+  }
+  const DrumMetrics m = drum_metrics(continuum);
+  EXPECT_EQ(classify_regions(continuum, m, bed, CompareOptions{}.rigid_tol), c.region);
+  // A bed bin without a velocity is outside, not classified from NaN.
+  std::size_t b = 0;
+  while (c.region[b] != kRising) ++b;
+  continuum.v[3 * b] = NAN;
+  EXPECT_EQ(classify_regions(continuum, m, bed, CompareOptions{}.rigid_tol)[b], kOutside);
+}
+
 TEST(Compare, RefusesADifferentDrumNamingBothValues) {
   const DemRun d = synthetic_dem();
   ContinuumCells c = continuum_from(d);

@@ -17,7 +17,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 
-REGION_NAMES = {0: "flowing layer", 1: "rising bed", 2: "creeping zone"}
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from rheodrum.compare_codes import ILLPOSED, REGIONS, REGULARISED, codes, masks  # noqa: E402
+from rheodrum.report_tables import fmt  # noqa: E402
 
 
 def panel_grid(n, width, height, cols=3, **kw):
@@ -51,7 +53,7 @@ def speed_maps(f, cases, vw, R, xe, ye, out):
     for row, name in enumerate(cases):
         g = f[f"cases/{name}"]
         U = g["U"][:]
-        bed = g["alpha"][:] >= 0.5
+        bed = g["alpha"][:] >= f.attrs["bed_occupancy"]
         err = g["error"][:]
         panels = [(np.where(dem_bed, np.hypot(v[..., 0], v[..., 1]) / vw, np.nan), v, "DEM |v| / ΩR", "viridis", None),
                   (np.where(bed, np.hypot(U[..., 0], U[..., 1]) / vw, np.nan), U, f"{name}: |U| / ΩR", "viridis", None),
@@ -78,31 +80,36 @@ def speed_maps(f, cases, vw, R, xe, ye, out):
 def wellposedness_maps(f, cases, R, xe, ye, out):
     n = len(cases)
     fig, axes = plt.subplots(n, 3, figsize=(11, 3.6 * n), squeeze=False)
-    region = f["dem/region"][:]
+    # The regions and classes are compare's (their codes read by name): ill-posed outlined where
+    # compare calls the bin ill-posed (unregularised or regularised, by the law's own rule: the
+    # non-local law is well-posed where its local limit is not), regularised hatched.
+    region_code = codes(f["dem/region"])
+    colours = {"flowing layer": "tab:orange", "rising bed": "tab:blue", "creeping zone": "tab:green"}
+    region = np.full(f["dem/region"].shape, np.nan)
+    for k, (name, inside) in enumerate(masks(f["dem/region"], REGIONS).items()):
+        region[inside] = k
+    xc, yc = 0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1])
     for row, name in enumerate(cases):
         g = f[f"cases/{name}"]
         law = g.attrs["law"]
-        for col, (q, title) in enumerate([(g["C_dem"][:], f"C(I) of {law} on the DEM's I"),
-                                          (g["C_continuum"][:], f"C(I) of {law} on {name}'s I")]):
+        for col, (q, on) in enumerate([(g["C_dem"][:], "the DEM's I"), (g["C_continuum"][:], f"{name}'s I")]):
             ax = axes[row, col]
             lim = np.nanmax(np.abs(q)) if np.isfinite(q).any() else 1
             m = ax.pcolormesh(xe, ye, q, cmap="RdBu_r", norm=TwoSlopeNorm(0, -lim, lim), shading="flat")
-            ill = np.where(np.isfinite(q), (q > 0).astype(float), np.nan)
-            xc, yc = 0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1])
-            if np.nanmax(ill, initial=0) > 0:
-                ax.contour(xc, yc, np.nan_to_num(ill), levels=[0.5], colors="k", linewidths=1.2)
-            reg = g["posedness_dem" if col == 0 else "posedness_continuum"][:] == 2
-            if reg.any():
-                ax.contourf(xc, yc, reg.astype(float), levels=[0.5, 1.5], colors="none", hatches=["////"])
+            cls = masks(g["posedness_dem" if col == 0 else "posedness_continuum"], (ILLPOSED, REGULARISED))
+            ill = cls[ILLPOSED] | cls[REGULARISED]
+            if ill.any():
+                ax.contour(xc, yc, ill.astype(float), levels=[0.5], colors="k", linewidths=1.2)
+            if cls[REGULARISED].any():
+                ax.contourf(xc, yc, cls[REGULARISED].astype(float), levels=[0.5, 1.5], colors="none", hatches=["////"])
             drum_axes(ax, R)
-            ax.set_title(title + " (ill-posed outlined, regularised hatched)", fontsize=8)
+            ax.set_title(f"C(I) of {law} on {on}\n(ill-posed outlined, regularised hatched)", fontsize=8)
             fig.colorbar(m, ax=ax, shrink=0.8)
         ax = axes[row, 2]
-        r = np.where(region >= 0, region, np.nan).astype(float)
-        ax.pcolormesh(xe, ye, r, cmap=matplotlib.colors.ListedColormap(["tab:orange", "tab:blue", "tab:green"]),
-                      vmin=-0.5, vmax=2.5, shading="flat")
+        ax.pcolormesh(xe, ye, region, cmap=matplotlib.colors.ListedColormap([colours[r] for r in REGIONS]),
+                      vmin=-0.5, vmax=len(REGIONS) - 0.5, shading="flat")
         drum_axes(ax, R)
-        ax.set_title("regions (DEM): orange flowing, blue rising, green creeping", fontsize=8)
+        ax.set_title("regions (DEM): " + ", ".join(f"{colours[r][4:]} {r}" for r in REGIONS if r in region_code), fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "wellposedness_maps.png"), dpi=110)
     plt.close(fig)
@@ -113,7 +120,7 @@ def error_against_I(f, cases, metrics, out):
     I = f["dem/I"][:]
     for k, name in enumerate(cases):
         g = f[f"cases/{name}"]
-        e, C, reg = g["error"][:], g["C_dem"][:], g["posedness_dem"][:] == 2
+        e, C, reg = g["error"][:], g["C_dem"][:], masks(g["posedness_dem"], (REGULARISED,))[REGULARISED]
         ok = np.isfinite(e) & (I > 0)
         ax = panels[k]
         lim = np.nanmax(np.abs(C[ok])) if ok.any() else 1
@@ -152,7 +159,7 @@ def centre_line(f, cases, metrics, vw, out):
 
     def profile(group):
         p = f[f"{group}/centre_line"][:]
-        ok = np.isfinite(p[:, 1]) & np.isfinite(p[:, 3]) & (p[:, 2] >= 0.5)
+        ok = np.isfinite(p[:, 1]) & np.isfinite(p[:, 3]) & (p[:, 2] >= f.attrs["bed_occupancy"])
         return p, ok
     dem, dem_ok = profile("dem")
     dem_err = dem[:, 5] / vw if dem.shape[1] > 5 else np.full(len(dem), np.nan)
@@ -223,10 +230,6 @@ def table(rows, header):
     h = "".join(f"<th>{html.escape(c)}</th>" for c in header)
     b = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows)
     return f"<table><tr>{h}</tr>{b}</table>"
-
-
-def fmt(v, spec=".3g"):
-    return "—" if v is None else format(v, spec)
 
 
 def write_html(metrics, out):
