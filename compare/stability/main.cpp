@@ -55,26 +55,19 @@ struct RuntimeLawView {
 
 // The non-local fluidity on a file's JopMuICoeffs (μs = μ₁, μ₂, I₀) with amplitude A.
 muI::NonlocalFluidityLaw nonlocal_on_jop(const Coefficients& jop, double A) {
-  const muI::NonlocalFluidityLaw ngf = {jop.at("mu1"), jop.at("mu2"), jop.at("I0"), A};
-  return ngf;
+  return muI::NonlocalFluidityLaw::on(muI::JopLaw::from(coefficient_values(muI::JopLaw::name(), jop).data()), A);
 }
 
-// The frozen state of the material at (I, p): δτ = 2η δD + 2D₀ (η_p δp + η_γ δ|γ̇|), so
-// a = |γ̇| η_p and b = |γ̇| η_γ; a regularisation that makes the material Newtonian zeroes both.
-// The cap makes the material Newtonian where it is active.
+// The frozen state of the material at (I, p) with its regularisation (MuILaws.hpp's); for the
+// non-local fluidity, its local limit (the waves' states: WaveStates).
 muI::FrozenState capped(const GranularMaterial& m, const muI::FrozenState& s) {
-  if (m.regularisation == "viscosityCap" && s.eta > m.rho * m.nu_max) return {m.rho, m.rho * m.nu_max, 0.0, 0.0};
-  return s;
+  return m.regularisation == "viscosityCap" ? muI::capped_frozen_state(s, m.nu_max) : s;
 }
 
-// For the non-local fluidity, its local limit (the waves' states: WaveStates).
 muI::FrozenState frozen(const GranularMaterial& m, double I, double p) {
-  const double gd = I * std::sqrt(p / m.rho_p) / m.d;
   if (m.nonlocal) return capped(m, muI::nonlocal_frozen_state(m.fluidity, I, p, m.rho, m.rho_p, m.d, 0.0));
-  if (m.regularisation == "minStrainRate" && gd < m.gamma_dot_min) {
-    const double Im = m.gamma_dot_min * m.d * std::sqrt(m.rho_p / p), mu = m.law.mu(Im), nu = m.law.nu(Im);
-    return {m.rho, mu * p / m.gamma_dot_min, gd / m.gamma_dot_min * mu * (1 - 0.5 * nu), 0.0};
-  }
+  if (m.regularisation == "minStrainRate")
+    return muI::min_strain_rate_frozen_state(RuntimeLawView{m.law}, I, p, m.rho, m.rho_p, m.d, m.gamma_dot_min);
   return capped(m, muI::frozen_state(RuntimeLawView{m.law}, I, p, m.rho, m.rho_p, m.d));
 }
 

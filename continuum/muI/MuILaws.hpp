@@ -180,6 +180,27 @@ FrozenState frozen_state(const Law& law, double I, double p, double rho, double 
   return s;
 }
 
+// The regularised frozen states (SPEC §6). The viscosity cap makes the material Newtonian,
+// η = ρ ν_max, where the law's η would exceed it.
+inline FrozenState capped_frozen_state(const FrozenState& s, double nu_max) {
+  if (s.eta <= s.rho * nu_max) return s;
+  FrozenState c = {s.rho, s.rho * nu_max, 0.0, 0.0};
+  return c;
+}
+
+// The minimum strain rate: below γ̇_min the law is evaluated at γ̇_min (I_m = γ̇_min d/sqrt(p/ρ_p)),
+// η = μ(I_m) p/γ̇_min, so |τ| = μ(I_m) p |γ̇|/γ̇_min: a = ∂|τ|/∂p = (|γ̇|/γ̇_min) μ(I_m)(1 − ν(I_m)/2)
+// and b = 0 (η does not depend on the strain rate); above γ̇_min the law's own state.
+template <class Law>
+FrozenState min_strain_rate_frozen_state(const Law& law, double I, double p, double rho, double rho_p, double d,
+                                         double gamma_dot_min) {
+  const double gamma_dot = I * std::sqrt(p / rho_p) / d;
+  if (gamma_dot >= gamma_dot_min) return frozen_state(law, I, p, rho, rho_p, d);
+  const double Im = gamma_dot_min * d * std::sqrt(rho_p / p), m = law.mu(Im);
+  FrozenState s = {rho, m * p / gamma_dot_min, gamma_dot / gamma_dot_min * m * (1.0 - 0.5 * nu(law, Im)), 0.0};
+  return s;
+}
+
 inline double growth_rate(const FrozenState& s, double kx, double ky) {
   const double k2 = kx * kx + ky * ky;
   if (k2 == 0.0) return 0.0;
@@ -417,6 +438,10 @@ struct NonlocalFluidityLaw {
   }
   static NonlocalFluidityLaw from(const double* c) {
     NonlocalFluidityLaw l = {c[0], c[1], c[2], c[3]};
+    return l;
+  }
+  static NonlocalFluidityLaw on(const JopLaw& j, double A) {  // μs = μ₁ of a Jop law
+    NonlocalFluidityLaw l = {j.mu1, j.mu2, j.I0, A};
     return l;
   }
   static NonlocalFluidityLaw literature() {  // glass beads, Henann & Kamrin (2013)

@@ -28,6 +28,37 @@ TEST(MuI, NuAndDerivatives) {
   }
 }
 
+// The regularised frozen states: below γ̇_min the stress |τ| = μ(I_m) p |γ̇|/γ̇_min, so the
+// pressure coefficient a is its p-derivative at fixed |γ̇| (a central difference here) and b = 0;
+// at γ̇_min the viscosity and a meet the law's own. The cap replaces a too-large viscosity and
+// makes the material Newtonian; below the cap the state is the law's.
+TEST(MuI, RegularisedFrozenStatesAreTheirStressesDerivatives) {
+  const JopLaw j = JopLaw::literature();
+  const double rho = 1500, rho_p = 2500, d = 0.003, gmin = 1e-2;
+  for (double p : {10.0, 300.0, 2000.0})
+    for (double gd : {1e-5, 1e-3, 5e-3}) {
+      const double I = gd * d / std::sqrt(p / rho_p);
+      const FrozenState s = min_strain_rate_frozen_state(j, I, p, rho, rho_p, d, gmin);
+      const auto tau = [&](double q) { return j.mu(gmin * d * std::sqrt(rho_p / q)) * q * gd / gmin; };
+      const double h = 1e-6 * p;
+      EXPECT_NEAR(s.a, (tau(p + h) - tau(p - h)) / (2 * h), 1e-7 * std::abs(s.a)) << p << " " << gd;
+      EXPECT_EQ(s.b, 0.0);
+      EXPECT_NEAR(s.eta * gd, tau(p), 1e-12 * tau(p));
+    }
+  const double p = 300, Im = gmin * d / std::sqrt(p / rho_p);
+  const FrozenState at = min_strain_rate_frozen_state(j, Im, p, rho, rho_p, d, gmin), law = frozen_state(j, Im, p, rho, rho_p, d);
+  EXPECT_NEAR(at.eta, law.eta, 1e-12 * law.eta);
+  EXPECT_NEAR(at.a, law.a, 1e-12);
+  const FrozenState fast = min_strain_rate_frozen_state(j, 0.1, p, rho, rho_p, d, gmin);
+  EXPECT_EQ(fast.b, frozen_state(j, 0.1, p, rho, rho_p, d).b);
+  const FrozenState slow = frozen_state(j, 1e-6, p, rho, rho_p, d);
+  const FrozenState cap = capped_frozen_state(slow, 0.1);
+  EXPECT_EQ(cap.eta, rho * 0.1);
+  EXPECT_EQ(cap.a, 0.0);
+  EXPECT_EQ(cap.b, 0.0);
+  EXPECT_EQ(capped_frozen_state(slow, 10 * slow.eta / rho).eta, slow.eta);
+}
+
 TEST(MuI, BarkerGrayIsContinuousAndWellPosedBelowTheWindow) {
   const JopLaw lit = JopLaw::literature();
   const BarkerGrayLaw bg = BarkerGrayLaw::make(lit.mu1, lit.mu2, lit.I0);
