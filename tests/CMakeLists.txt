@@ -81,6 +81,9 @@ if(RHEODRUM_OPENFOAM_TESTS)
   add_test(NAME continuum.shear-growth
            COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/shear-growth/Allrun $<TARGET_FILE:stability>)
   set_tests_properties(continuum.shear-growth PROPERTIES TIMEOUT 600)
+  # A continuum drum's malformed drumProperties and coefficient files, refused before meshing.
+  add_test(NAME continuum.bad-input COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/bad-input)
+  set_tests_properties(continuum.bad-input PROPERTIES TIMEOUT 300)
   # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
   add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
   set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)

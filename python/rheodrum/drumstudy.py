@@ -7,18 +7,9 @@ import subprocess
 import time
 
 from rheodrum.compare_codes import REGIONS, masks
-from rheodrum.foam_case import write_atomic
+from rheodrum.foam_case import entry, set_entry  # noqa: F401 (set_entry: the studies' import)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
-
-
-def set_entry(path, key, value):
-    """Set `key value;` in a dictionary we generate (drumProperties), appending it if absent."""
-    text = open(path, encoding="utf-8").read()
-    new, n = re.subn(rf"^(\s*{re.escape(key)}\s+)[^;]*;", rf"\g<1>{value};", text, flags=re.M)
-    if n == 0:
-        new = text.rstrip("\n") + f"\n{key} {value};\n"
-    write_atomic(path, new)
 
 
 def prepare(case, work, law, level, coefficients, sets):
@@ -103,8 +94,7 @@ def bin_fields(work, times=4, name="fields.h5"):
 
 def drum_omega(work):
     """The case's angular speed [rad/s], from constant/drumDerived."""
-    text = open(os.path.join(work, "constant/drumDerived"), encoding="utf-8").read()
-    return float(re.search(r"^omega\s+([^;]+);", text, flags=re.M).group(1))
+    return float(entry(os.path.join(work, "constant/drumDerived"), "omega"))
 
 
 def bed(fields):

@@ -14,9 +14,7 @@ Time averages are of α and of α·q for each granular quantity q (U, |U|², p, 
 that `compare` can form granular-volume-weighted bin means Σ w α q / Σ w α.
 """
 import argparse
-import math
 import os
-import re
 import sys
 
 import h5py
@@ -25,6 +23,7 @@ import numpy as np
 # Run as a script (compare runs it): the package is the directory above this file's.
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from rheodrum.coefficients import coefficient_blocks  # noqa: E402
+from rheodrum.foam_case import entries  # noqa: E402
 
 FIELDS = {  # OpenFOAM name → exported name; alpha.granular and U are required
     "U": "U", "p": "p", "I": "I", "muI": "mu", "muIWellposedness": "C", "muIRegularised": "regularised",
@@ -33,12 +32,6 @@ FIELDS = {  # OpenFOAM name → exported name; alpha.granular and U are required
 
 def fail(msg):
     sys.exit(f"compare: error: {msg}")
-
-
-def simple_entries(path):
-    """`key value;` entries of one of our generated dictionaries (drumDerived, drumProperties)."""
-    text = re.sub(r"//[^\n]*", "", open(path, encoding="utf-8").read())
-    return {k: v.strip().strip('"') for k, v in re.findall(r"^\s*(\w+)\s+([^;{}]+);", text, flags=re.M)}
 
 
 def cell_geometry(mesh):
@@ -160,8 +153,8 @@ def main():
     for f in ("constant/drumDerived", "constant/drumProperties", "constant/muICoefficients"):
         if not os.path.isfile(os.path.join(case, f)):
             fail(f"{case}: no {f} (not a rheodrum continuum drum case, or not yet set up by its Allrun)")
-    derived = simple_entries(os.path.join(case, "constant/drumDerived"))
-    props = simple_entries(os.path.join(case, "constant/drumProperties"))
+    derived = entries(os.path.join(case, "constant/drumDerived"))
+    props = entries(os.path.join(case, "constant/drumProperties"))
     for k in ("drumRadius", "particleDiameter", "particleDensity", "omega", "fill", "rpm"):
         if k not in derived:
             fail(f"{case}/constant/drumDerived: no entry '{k}' (regenerate it: the case's ./Allrun)")
