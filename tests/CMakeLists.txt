@@ -84,6 +84,9 @@ if(RHEODRUM_OPENFOAM_TESTS)
   # A continuum drum's malformed drumProperties and coefficient files, refused before meshing.
   add_test(NAME continuum.bad-input COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/bad-input)
   set_tests_properties(continuum.bad-input PROPERTIES TIMEOUT 300)
+  # A diverging drum stopped at once with its diagnosis (serial, 2 ranks), a killed rank stops the run.
+  add_test(NAME continuum.runaway COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/runaway)
+  set_tests_properties(continuum.runaway PROPERTIES TIMEOUT 300)
   # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
   add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
   set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)
