@@ -1,7 +1,8 @@
 # The DEM, in rooms that name their roles; each library includes only its own folders and those
 # of the libraries it links, so an upward include does not compile:
-#   rheodrum_data    io/ (HDF5, snapshot files, dem.h5, write-then-rename) and fields/ (bins,
-#                    homogeniser, principal axes, statistical errors): no engine header; `compare`
+#   rheodrum_data    io/ (HDF5, snapshot files, write-then-rename: files) and fields/ (bins,
+#                    homogeniser, principal axes, statistical errors, dem.h5: fields, which read
+#                    and write through io/, never the other way): no engine header; `compare`
 #                    links it alone
 #   rheodrum_engine  engine/ (particles, contact law, wall, neighbour list, pair loop, drift, the
 #                    step, checkpoints) and parallel/ (barrier, round flags, thread ranges, team size, SIMD)
@@ -10,12 +11,12 @@
 #   rheodrum_lammps  lammps/ (the same case run by LAMMPS: its input scripts, its files as ours,
 #                    the run in segments, a collision): `dem run --engine lammps`
 add_library(rheodrum_data STATIC
-  io/FieldsWriter.cpp
   io/FileCommit.cpp
   io/Hdf5File.cpp
   io/SnapshotReader.cpp
   io/SnapshotWriter.cpp
   fields/FieldErrors.cpp
+  fields/FieldsWriter.cpp
   fields/Homogeniser.cpp
 )
 target_include_directories(rheodrum_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/fields

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "BinnedFields.hpp"
+
 namespace rheodrum {
 
 struct FieldErrorSummary {
@@ -30,12 +32,6 @@ inline const std::vector<std::string>& fields_with_errors() {
 // Integrated autocorrelation time of a series, in samples: 1/2 + Σ ρ(k) summed up to the first
 // window M ≥ 5 τ (Sokal's rule); 1/2 for uncorrelated data or a constant series.
 double integrated_autocorrelation_time(const std::vector<double>& x);
-
-struct DrumGeometry;
-struct HomogeniserOptions;
-struct SnapshotData;
-class BinAccumulator;
-struct Field;
 
 class FieldErrorEstimator {
  public:
