@@ -10,6 +10,7 @@
 #                    command's library, for it and the tests
 #   rheodrum_lammps  lammps/ (the same case run by LAMMPS: its input scripts, its files as ours,
 #                    the run in segments, a collision): `dem run --engine lammps`
+#   dem              command/ (the command line: run, sweep, homogenise, contact, ...), linking both
 add_library(rheodrum_data STATIC
   io/FileCommit.cpp
   io/Hdf5File.cpp
@@ -58,7 +59,8 @@ add_library(rheodrum_lammps STATIC
 target_include_directories(rheodrum_lammps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lammps)
 target_link_libraries(rheodrum_lammps PUBLIC rheodrum_dem)
 
-add_executable(dem app/main.cpp)
+# command/: the `dem` command, above both engines (app/'s and lammps/'s), which never include it.
+add_executable(dem command/main.cpp)
 target_link_libraries(dem PRIVATE rheodrum_dem rheodrum_lammps CLI11::CLI11)
 install(TARGETS dem RUNTIME DESTINATION bin)
 # The pair loop vectorises only if a square root need not set errno and a select need not keep

@@ -38,6 +38,8 @@ gtest_discover_tests(dem_team_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 
 
 # Same drum, two engines: ours and LAMMPS from one settled state agree on the drum-scale measures,
 # the fields bin by bin and the fits (a 30 d drum, a revolution each: minutes).
+# The DEM's rooms include one another one way only (no folder cycle, no files including each other).
+add_test(NAME dem.include-graph COMMAND ${PROJECT_SOURCE_DIR}/scripts/include-graph ${PROJECT_SOURCE_DIR}/dem)
 add_test(NAME dem.two-engines COMMAND ${PROJECT_SOURCE_DIR}/tests/dem/two-engines/run $<TARGET_FILE:dem> $<TARGET_FILE:compare>)
 set_tests_properties(dem.two-engines PROPERTIES TIMEOUT 1200 ENVIRONMENT OMP_NUM_THREADS=1)
 
