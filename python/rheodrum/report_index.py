@@ -3,14 +3,13 @@ wrote under OUT (stage stamps, the DEM log, fits.json, the continuum logs, compa
 
     scripts/report-index OUT [--case DIR] [--mode quick|paper|case|reduced]
 """
-import argparse
 import glob
 import html
 import os
 import re
 import time
 
-from rheodrum.report_tables import (continuum_rows, fit_rows, fmt, layer_mm, read, read_json, stages,
+from rheodrum.report_tables import (continuum_rows, page_arguments, fit_rows, fmt, layer_mm, read, read_json, stages,
                                     surface_ratio, table_html, table_md, write_pages)
 
 
@@ -68,12 +67,7 @@ def growth_rows(out):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
-    ap.add_argument("--case", default="")
-    ap.add_argument("--mode", default="quick")
-    ap.add_argument("--started", type=float, help="when this ./Allrun began (seconds since the epoch)")
-    a = ap.parse_args()
+    a = page_arguments(__doc__)
     out = a.out
     log = read(os.path.join(out, "dem/log.txt")) or "\n".join(read(p) for p in sorted(glob.glob(os.path.join(out, "dem/rpm*/log.txt"))))
     beads = re.search(r"(\d+) beads", log)

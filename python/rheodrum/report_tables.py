@@ -1,10 +1,21 @@
 """What the report pages share: reading a study's files, formatting numbers, HTML and Markdown
 tables, the stage stamps of ./Allrun, and writing a page whole (write, then rename)."""
+import argparse
 import glob
 import html
 import json
 import os
 import re
+
+
+def page_arguments(doc):
+    """The report pages' command line: OUT [--case DIR] [--mode M] [--started EPOCH]."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out")
+    ap.add_argument("--case", default="")
+    ap.add_argument("--mode", default="quick")
+    ap.add_argument("--started", type=float, help="when this ./Allrun began (seconds since the epoch)")
+    return ap.parse_args()
 
 
 def read(path):

@@ -9,7 +9,6 @@ The regions are compare's (compare.h5's `dem/region`, its codes read by name fro
 attribute), the errors by region and class (on the DEM's I) and the ill-posed fraction of the
 DEM's bed compare's metrics.json.
 """
-import argparse
 import glob
 import html
 import os
@@ -19,7 +18,7 @@ import time
 import numpy as np
 
 from rheodrum.compare_codes import REGIONS, codes
-from rheodrum.report_tables import (continuum_rows, fit_rows, fmt, layer_mm, read, read_json, stages, surface_ratio,
+from rheodrum.report_tables import (continuum_rows, page_arguments, fit_rows, fmt, layer_mm, read, read_json, stages, surface_ratio,
                                    table_html, table_md, write_pages)
 
 METRIC_REGION = {"flowing layer": "flowing", "rising bed": "rising", "creeping zone": "creeping"}
@@ -145,12 +144,7 @@ def trend_figures(out, speeds, metrics, fits):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
-    ap.add_argument("--case", default="")
-    ap.add_argument("--mode", default="quick")
-    ap.add_argument("--started", type=float, help="when this ./Allrun began (seconds since the epoch)")
-    a = ap.parse_args()
+    a = page_arguments(__doc__)
     out = a.out
     import h5py
     with h5py.File(os.path.join(out, "dem.h5"), "r") as h5:
