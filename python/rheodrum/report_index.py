@@ -13,10 +13,29 @@ from rheodrum.report_tables import (continuum_rows, page_arguments, fit_rows, fm
                                     surface_ratio, table_html, table_md, write_pages)
 
 
-def mesh_series_rows(metrics):
+def measured_level(levels, name, level):
+    """What the case's measured convergence table (CASE/continuum-levels.json, made by
+    continuum/studies/convergence-table; docs/continuum.md) says of drum `name` at `level`."""
+    drum = next((d for d in levels.get("drums", []) if d["name"] == name), None)
+    if not drum:
+        return "not measured"
+    finest = max(x["level"] for x in drum["levels"])
+    here = next((x for x in drum["levels"] if x["level"] == level), None)
+    change = here and here.get("change_to_finer") or {}
+    step = (f"; {level:g} → {2 * level:g}: {fmt(change.get('angle_of_repose_deg'), '.2f')}°, "
+            f"{fmt(change.get('surface_velocity_m_s'), '.1f')} %, {fmt(change.get('flowing_layer_thickness_m'), '.1f')} %") \
+        if change.get("angle_of_repose_deg") is not None else ""
+    conv = drum.get("converged_level")
+    if conv is None:
+        return f"no level up to {finest:g}{step}"
+    return (f"yes (converged at {conv:g}){step}" if conv <= level else f"no: converged at {conv:g}{step}")
+
+
+def mesh_series_rows(metrics, levels=None):
     """Per drum given on two meshes (./Allrun runs each at its level and one coarser): the finer mesh's
-    drum measures ± their GCI, and the bins where the continuum differs from the DEM by more than
-    both the mesh band and the DEM's statistical error (significant / compared), by class and region."""
+    drum measures ± their GCI, whether the case's measured table calls that level converged, and the
+    bins where the continuum differs from the DEM by more than both the mesh band and the DEM's
+    statistical error (significant / compared), by class and region."""
     rows = []
     vw = metrics.get("dem", {}).get("wall_speed_m_s")
     for sr in metrics.get("mesh_series", []):
@@ -30,6 +49,7 @@ def mesh_series_rows(metrics):
             c = v[group].get(key)
             return f"{c['significant']}/{c['compared']}" if c else "—"
         rows.append([sr["cases"][0], " / ".join(f"{c:g}" for c in sr["cells_per_bead"]),
+                     measured_level(levels or {}, sr["cases"][0], max(sr["cells_per_bead"])),
                      band("angle_deg", 1, ".1f"), band("surface_velocity", 1 / vw if vw else 1, ".2f"),
                      band("layer_thickness", 1000, ".1f"), counts("by_class", "all"),
                      counts("by_class", "wellposed"), counts("by_class", "illposed_unregularised"),
@@ -39,6 +59,10 @@ def mesh_series_rows(metrics):
             "assumed, safety factor 3; SPEC §7). A bin's continuum–DEM difference counts as significant only where "
             "|U − v| exceeds both its GCI and the DEM's statistical error |v_err| (significant / compared bins). "
             + "; ".join(metrics.get("mesh_notes", [])))
+    if levels:
+        note += (" Converged at this level: by the case's measured convergence table (" + levels.get("made_by", "")
+                 + "): angle, surface velocity and layer within " + ", ".join(f"{t:g}" for t in levels["tolerances"])
+                 + " (°, %, %) of the next finer level; the changes are that table's, on its own DEM run and fit.")
     return rows, note
 
 
@@ -94,7 +118,8 @@ def main():
                                 + [f"{fmt(wp[k]['median'])} ({wp[k]['n']})" for k in ("wellposed", "illposed_unregularised", "regularised")]
                                 + [f"{fmt(cp['I_star'])} [{fmt(cp['I_star_16'])}, {fmt(cp['I_star_84'])}]" if cp["I_star"] else "no rise",
                                    fmt(own.get("dem_bed") and 100 * own["dem_bed"], ".0f") + " %"])
-    mesh_rows, mesh_note = mesh_series_rows(metrics)
+    levels = read_json(os.path.join(a.case, "continuum-levels.json")) if a.case else {}
+    mesh_rows, mesh_note = mesh_series_rows(metrics, levels)
     stage_rows = [[n, t, title] for n, t, title in stages(out)]
     total = sum(t for _, t, _ in stages(out))
     # Stage times overlap (the stability map beside the OpenFOAM build, the continuum drums one
@@ -123,7 +148,7 @@ def main():
     region_header = ["continuum case", "flowing layer", "rising bed", "creeping zone"]
     cont_header = ["continuum case", "steadiness", "solver time", "directory"]
     stage_header = ["#", "seconds", "stage"]
-    mesh_header = ["drum (finer mesh)", "cellsPerBead", "angle [°] ± GCI", "surface v / ΩR ± GCI", "layer [mm] ± GCI",
+    mesh_header = ["drum (finer mesh)", "cellsPerBead", "converged at this level (measured)", "angle [°] ± GCI", "surface v / ΩR ± GCI", "layer [mm] ± GCI",
                    "significant: all bins", "well-posed", "ill-posed, unregularised", "regularised", "flowing layer",
                    "rising bed", "creeping zone"]
     growth, growth_note = growth_rows(out)
