@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from rheodrum.compare_codes import ILLPOSED, REGIONS, REGULARISED, codes, masks  # noqa: E402
+from rheodrum.compare_codes import ILLPOSED, REGIONS, REGULARISED, masks  # noqa: E402
 from rheodrum.report_tables import fmt  # noqa: E402
 
 
@@ -83,8 +83,7 @@ def wellposedness_maps(f, cases, R, xe, ye, out):
     # The regions and classes are compare's (their codes read by name): ill-posed outlined where
     # compare calls the bin ill-posed (unregularised or regularised, by the law's own rule: the
     # non-local law is well-posed where its local limit is not), regularised hatched.
-    region_code = codes(f["dem/region"])
-    colours = {"flowing layer": "tab:orange", "rising bed": "tab:blue", "creeping zone": "tab:green"}
+    colours = {"flowing layer": "orange", "rising bed": "blue", "creeping zone": "green"}
     region = np.full(f["dem/region"].shape, np.nan)
     for k, (name, inside) in enumerate(masks(f["dem/region"], REGIONS).items()):
         region[inside] = k
@@ -106,10 +105,10 @@ def wellposedness_maps(f, cases, R, xe, ye, out):
             ax.set_title(f"C(I) of {law} on {on}\n(ill-posed outlined, regularised hatched)", fontsize=8)
             fig.colorbar(m, ax=ax, shrink=0.8)
         ax = axes[row, 2]
-        ax.pcolormesh(xe, ye, region, cmap=matplotlib.colors.ListedColormap([colours[r] for r in REGIONS]),
+        ax.pcolormesh(xe, ye, region, cmap=matplotlib.colors.ListedColormap([f"tab:{colours[r]}" for r in REGIONS]),
                       vmin=-0.5, vmax=len(REGIONS) - 0.5, shading="flat")
         drum_axes(ax, R)
-        ax.set_title("regions (DEM): " + ", ".join(f"{colours[r][4:]} {r}" for r in REGIONS if r in region_code), fontsize=8)
+        ax.set_title("regions (DEM):\n" + ", ".join(f"{colours[r]} {r}" for r in REGIONS), fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "wellposedness_maps.png"), dpi=110)
     plt.close(fig)

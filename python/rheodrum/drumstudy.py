@@ -7,7 +7,7 @@ import subprocess
 import time
 
 from rheodrum.compare_codes import REGIONS, masks
-from rheodrum.foam_case import entry, set_entry  # noqa: F401 (set_entry: the studies' import)
+from rheodrum.foam_case import entry, set_entry
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 

@@ -9,26 +9,9 @@ import os
 import re
 import time
 
+from rheodrum.continuum_levels import describe, read as read_levels
 from rheodrum.report_tables import (continuum_rows, page_arguments, fit_rows, fmt, layer_mm, read, read_json, stages,
                                     surface_ratio, table_html, table_md, write_pages)
-
-
-def measured_level(levels, name, level):
-    """What the case's measured convergence table (CASE/continuum-levels.json, made by
-    continuum/studies/convergence-table; docs/continuum.md) says of drum `name` at `level`."""
-    drum = next((d for d in levels.get("drums", []) if d["name"] == name), None)
-    if not drum:
-        return "not measured"
-    finest = max(x["level"] for x in drum["levels"])
-    here = next((x for x in drum["levels"] if x["level"] == level), None)
-    change = here and here.get("change_to_finer") or {}
-    step = (f"; {level:g} → {2 * level:g}: {fmt(change.get('angle_of_repose_deg'), '.2f')}°, "
-            f"{fmt(change.get('surface_velocity_m_s'), '.1f')} %, {fmt(change.get('flowing_layer_thickness_m'), '.1f')} %") \
-        if change.get("angle_of_repose_deg") is not None else ""
-    conv = drum.get("converged_level")
-    if conv is None:
-        return f"no level up to {finest:g}{step}"
-    return (f"yes (converged at {conv:g}){step}" if conv <= level else f"no: converged at {conv:g}{step}")
 
 
 def mesh_series_rows(metrics, levels=None):
@@ -49,7 +32,7 @@ def mesh_series_rows(metrics, levels=None):
             c = v[group].get(key)
             return f"{c['significant']}/{c['compared']}" if c else "—"
         rows.append([sr["cases"][0], " / ".join(f"{c:g}" for c in sr["cells_per_bead"]),
-                     measured_level(levels or {}, sr["cases"][0], max(sr["cells_per_bead"])),
+                     describe(levels or {}, sr["cases"][0], max(sr["cells_per_bead"])),
                      band("angle_deg", 1, ".1f"), band("surface_velocity", 1 / vw if vw else 1, ".2f"),
                      band("layer_thickness", 1000, ".1f"), counts("by_class", "all"),
                      counts("by_class", "wellposed"), counts("by_class", "illposed_unregularised"),
@@ -118,7 +101,7 @@ def main():
                                 + [f"{fmt(wp[k]['median'])} ({wp[k]['n']})" for k in ("wellposed", "illposed_unregularised", "regularised")]
                                 + [f"{fmt(cp['I_star'])} [{fmt(cp['I_star_16'])}, {fmt(cp['I_star_84'])}]" if cp["I_star"] else "no rise",
                                    fmt(own.get("dem_bed") and 100 * own["dem_bed"], ".0f") + " %"])
-    levels = read_json(os.path.join(a.case, "continuum-levels.json")) if a.case else {}
+    levels = read_levels(os.path.join(a.case, "continuum-levels.json")) if a.case else {}
     mesh_rows, mesh_note = mesh_series_rows(metrics, levels)
     stage_rows = [[n, t, title] for n, t, title in stages(out)]
     total = sum(t for _, t, _ in stages(out))
