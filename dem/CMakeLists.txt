@@ -42,6 +42,7 @@ add_library(rheodrum_dem STATIC
   app/Progress.cpp
   app/Run.cpp
   app/RunShared.cpp
+  app/PhaseDriver.cpp
   app/SnapshotCapture.cpp
   app/Steadiness.cpp
 )

@@ -11,26 +11,6 @@ namespace rheodrum {
 
 namespace fs = std::filesystem;
 
-RunPlan plan_run(const CaseConfig& c, bool chained) {
-  RunPlan r;
-  r.phases.settle = chained ? 0 : steps_for(c.settle_time, c.dt);
-  r.phases.spinup = r.spinup_min = steps_for(c.spinup_time, c.dt);
-  r.phases.sampling = c.snapshots * c.sample_interval;
-  r.spinup_max = steps_for(c.spinup_max_time, c.dt);
-  r.sampling_decided = !c.spinup_until_steady;
-  if (!r.sampling_decided) r.phases.spinup = r.spinup_max;
-  return r;
-}
-
-Judging make_judging(const CaseConfig& c) {
-  Judging j;
-  if (!(c.rpm > 0)) return j;
-  const double period = 60.0 / c.rpm;
-  j.every = steadiness_interval(period, c.dt);
-  j.judge = std::make_unique<SteadinessJudge>(period, c.system_parameters().drum_radius, c.steady_tolerance);
-  return j;
-}
-
 void fill_beads(const CaseConfig& c, ParticleData& pd) {
   const SystemParameters sp = c.system_parameters();
   const FillParameters fp{c.resolved_bead_count(), sp.bead_diameter, sp.drum_radius, sp.length_z, c.initial_speed, c.seed};
@@ -48,7 +28,7 @@ std::string now_text() {
   return buf;
 }
 
-void prepare_run_directory(const RunOptions& o, const std::string& state_file) {
+bool open_run_directory(const RunOptions& o, const std::string& state_file) {
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
   if (ec || !fs::is_directory(o.out_dir))
@@ -64,6 +44,13 @@ void prepare_run_directory(const RunOptions& o, const std::string& state_file) {
     throw RunError(o.out_dir + ": already holds a run; pass --resume to continue it, or choose another --out");
   if (o.resume && !fs::exists(o.out_dir + "/" + state_file))
     throw RunError(o.out_dir + ": nothing to resume (no " + state_file + ")");
+  if (o.resume && fs::exists(o.out_dir + "/" + final_file)) {
+    if (!o.quiet) std::fprintf(stderr, "%s: run already complete\n", o.out_dir.c_str());
+    return false;
+  }
+  if (!o.init_from.empty() && !fs::exists(o.init_from + "/" + final_file))
+    throw RunError(o.init_from + ": is not a finished run (no " + std::string(final_file) + "); cannot start from it");
+  return true;
 }
 
 void write_case_file(const std::string& dir, const std::string& source) {
@@ -80,38 +67,9 @@ LogFile::LogFile(const std::string& path) : f(std::fopen(path.c_str(), "a")) {
 }
 LogFile::~LogFile() { std::fclose(f); }
 
-void log_phases(std::FILE* log, const Phases& ph, std::int64_t spinup_min, std::int64_t spinup_max, const CaseConfig& c,
-                const std::string& init_from) {
-  std::fprintf(log, "  phases [steps]: settle %lld, spin-up %lld%s, sampling %lld (%lld snapshots every %lld)%s%s\n",
-               static_cast<long long>(ph.settle), static_cast<long long>(spinup_min),
-               c.spinup_until_steady ? (" or more, until steady (at most " + std::to_string(spinup_max) + ")").c_str() : "",
-               static_cast<long long>(ph.sampling), static_cast<long long>(c.snapshots),
-               static_cast<long long>(c.sample_interval), init_from.empty() ? "" : ", from ", init_from.c_str());
-}
-
-void log_judging(std::FILE* log, std::int64_t judge_every, const CaseConfig& c) {
-  std::fprintf(log, "  steadiness: judged every %lld steps on the drift over half a revolution; tolerances: kinetic "
-               "energy %.3g %%, centre of mass %.3g %% R, angle of repose %.3g deg\n", static_cast<long long>(judge_every),
-               100 * c.steady_tolerance.kinetic, 100 * c.steady_tolerance.centre, c.steady_tolerance.angle_deg);
-}
-
-void log_spinup_end(std::FILE* log, double time, const Phases& ph, const CaseConfig& c, bool steady) {
-  const double spin = static_cast<double>(ph.spinup) * c.dt;
-  std::fprintf(log, "  t = %.6g s: spin-up ends after %.4g s (%.3g revolutions), %s; sampling starts\n", time, spin,
-               spin * c.rpm / 60.0, steady ? "steady" : "NOT steady by the spin-up's limit (run.spinup_max_revolutions)");
-}
-
-void log_steadiness_summary(std::FILE* log, const Phases& ph, const CaseConfig& c, std::int64_t steady_snapshots,
-                            const SteadinessVerdict& end) {
-  const double spin = static_cast<double>(ph.spinup) * c.dt;
-  std::fprintf(log, "  steadiness: spin-up %.4g s (%.3g revolutions); %lld of %lld snapshots taken steady; at the end %s\n",
-               spin, spin * c.rpm / 60.0, static_cast<long long>(steady_snapshots), static_cast<long long>(c.snapshots),
-               end.text().c_str());
-}
-
-std::vector<std::pair<std::string, double>> verdict_attributes(const SteadinessVerdict& v) {
-  return {{"steady", v.judged ? (v.steady ? 1.0 : 0.0) : -1.0}, {"kinetic_drift", v.kinetic_drift},
-          {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
+void log_completion(std::FILE* log, std::int64_t steps, double rate) {
+  std::fprintf(log, "%s complete: %lld steps in this invocation, %.4g particle-steps/s\n\n", now_text().c_str(),
+               static_cast<long long>(steps), rate);
 }
 
 }  // namespace rheodrum

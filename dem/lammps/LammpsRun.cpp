@@ -9,12 +9,14 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "Checkpoint.hpp"
 #include "FileCommit.hpp"
 #include "LammpsFiles.hpp"
 #include "Progress.hpp"
+#include "PhaseDriver.hpp"
 #include "RunShared.hpp"
 #include "SnapshotCapture.hpp"
 #include "SnapshotWriter.hpp"
@@ -33,9 +35,7 @@ struct RunState {
   std::uint64_t fingerprint = 0;
   std::int64_t step = 0;
   std::string restart;  // relative to the run directory
-  bool sampling_decided = false;
-  std::int64_t spinup = 0, steady_snapshots = 0;
-  std::vector<char> judge;
+  PhaseDriver::State phases;
 };
 
 std::string to_hex(const std::vector<char>& bytes) {
@@ -65,8 +65,8 @@ void write_state(const std::string& path, const RunState& r) {
   {
     std::ofstream f(tmp);
     f << state_format << "\nfingerprint " << r.fingerprint << "\nstep " << r.step << "\nrestart " << r.restart
-      << "\nsampling_decided " << (r.sampling_decided ? 1 : 0) << "\nspinup " << r.spinup << "\nsteady_snapshots "
-      << r.steady_snapshots << "\njudge " << to_hex(r.judge) << "\n";
+      << "\nsampling_decided " << (r.phases.sampling_decided ? 1 : 0) << "\nspinup " << r.phases.spinup
+      << "\nsteady_snapshots " << r.phases.steady_snapshots << "\njudge " << to_hex(r.phases.judge) << "\n";
     if (!f.flush()) throw RunError(tmp + ": cannot write");
   }
   commit_file(tmp, path);
@@ -88,10 +88,10 @@ RunState read_state(const std::string& path) {
   r.fingerprint = std::strtoull(kv["fingerprint"].c_str(), nullptr, 10);
   r.step = std::atoll(kv["step"].c_str());
   r.restart = kv["restart"];
-  r.sampling_decided = kv["sampling_decided"] == "1";
-  r.spinup = std::atoll(kv["spinup"].c_str());
-  r.steady_snapshots = std::atoll(kv["steady_snapshots"].c_str());
-  r.judge = from_hex(kv["judge"], path);
+  r.phases.sampling_decided = kv["sampling_decided"] == "1";
+  r.phases.spinup = std::atoll(kv["spinup"].c_str());
+  r.phases.steady_snapshots = std::atoll(kv["steady_snapshots"].c_str());
+  r.phases.judge = from_hex(kv["judge"], path);
   return r;
 }
 
@@ -210,264 +210,309 @@ std::string lammps_final_restart(const std::string& dir) {
   return dir + "/" + read_state(state).restart;
 }
 
+namespace {
+
+// One run on LAMMPS: one session stepping the phases, its dumps and bed measures taken in at
+// each restart file (the phases' driver told what the bed does), the run's state committed there.
+class LammpsRun {
+ public:
+  LammpsRun(const CaseConfig& c, const RunOptions& o, const LammpsOptions& lo);
+  RunResult run();
+
+ private:
+  Start start();
+  Start resume();
+  void log_start() const;
+  void on_line(const std::string& line);
+  void run_to(std::int64_t last, const std::string& before = "");
+  void run_phases();
+  void take_in(std::int64_t upto);
+  void add_measures(const std::vector<BedRow>& bed, std::size_t& next, std::int64_t upto);
+  void take_in_dump(std::int64_t step, const std::string& suffix);
+  void set_attributes(SnapshotData& snap, std::int64_t step) const;
+  void commit(std::int64_t step, const std::string& restart);
+  bool stopping() const { return o_.stop_at >= 0 && st_.step >= o_.stop_at && st_.step < driver_.phases().total(); }
+  std::int64_t until(std::int64_t last) const { return o_.stop_at > st_.step ? std::min(last, o_.stop_at) : last; }
+  double rate() const { return timing_.loop_seconds > 0 ? timing_.particle_steps / timing_.loop_seconds : 0; }
+  void finish();
+
+  const CaseConfig& c_;
+  const RunOptions& o_;
+  const std::string command_, lammps_dir_, dumps_;
+  const SystemParameters sp_;
+  const System s_;  // the parameters' derived values (the law's coefficients), never stepped
+  const LammpsContactLaw law_;
+  const std::int64_t n_;
+  RunState st_;
+  LogFile log_;
+  PhaseDriver driver_;
+  // Past the spin-up's minimum, a spin-up until steady goes on in runs of this many steps: the
+  // verdict at the end of each decides whether sampling starts.
+  const std::int64_t spinup_chunk_;
+  SnapshotWriter writer_;
+  std::optional<Progress> progress_;
+  std::optional<LammpsSession> lammps_;
+  LammpsTiming timing_;
+  double convert_seconds_ = 0, dumped_bytes_ = 0;
+  std::int64_t converted_ = 0, first_ = 0, measured_to_ = 0;
+  BedMeasures last_measure_;
+  bool measured_ = false, first_run_ = true;
+};
+
+LammpsRun::LammpsRun(const CaseConfig& c, const RunOptions& o, const LammpsOptions& lo)
+    : c_(c),
+      o_(o),
+      command_(lammps_command(lo)),
+      lammps_dir_(o.out_dir + "/lammps"),
+      dumps_(lammps_dir_ + "/dumps"),
+      sp_(c.system_parameters()),
+      s_(sp_),
+      law_(lammps_contact_law(s_)),
+      n_(c.resolved_bead_count()),
+      log_(o.out_dir + "/log.txt"),
+      driver_(c, !o.init_from.empty(), log_.f),
+      spinup_chunk_(std::max(c.checkpoint_interval, 10 * driver_.judge_every())),
+      writer_(o.out_dir, {c.rpm, c.source, c.write_contacts}) {
+  const std::string engine_tag = "lammps";
+  st_.fingerprint = fnv1a(o.init_from.data(), o.init_from.size(),
+                          fnv1a(c.source.data(), c.source.size(), fnv1a(engine_tag.data(), engine_tag.size())));
+  st_.phases = driver_.state();
+  fs::create_directories(dumps_);
+  write_case_file(o.out_dir, c.source);
+}
+
+// Where the session starts: this run's last restart file (resumed), a finished LAMMPS run's
+// (chained), or a data file of our engine's final state or of the lattice fill.
+Start LammpsRun::start() {
+  if (o_.resume) return resume();
+  Start start;
+  if (!o_.init_from.empty()) {
+    const std::string init_restart = lammps_final_restart(o_.init_from);
+    if (!init_restart.empty()) {
+      start.file = fs::absolute(init_restart).string(), start.from_restart = true, start.reset_clock = true;
+      return start;
+    }
+  }
+  SnapshotData state;
+  if (!o_.init_from.empty()) {  // a run of our engine
+    const std::string init_state = o_.init_from + "/" + final_file;
+    state = read_snapshot(init_state, false, true);
+    if (static_cast<std::int64_t>(state.particles()) != n_)
+      throw RunError(init_state + ": holds " + std::to_string(state.particles()) + " beads, the case needs " +
+                     std::to_string(n_));
+  } else {
+    System filled(sp_);
+    fill_beads(c_, filled.particles());
+    state = capture_snapshot(filled, 0.0, false);
+    state.path = "the lattice fill of " + o_.out_dir;
+  }
+  write_lammps_data(lammps_dir_ + "/start.data", state, sp_);
+  start.file = "lammps/start.data", start.reset_clock = true;
+  return start;
+}
+
+Start LammpsRun::resume() {
+  const std::string path = o_.out_dir + "/" + lammps_state_file;
+  const RunState r = read_state(path);
+  if (r.fingerprint != st_.fingerprint)
+    throw RunError(path + ": belongs to a different case, overrides or starting state; resume with the same ones");
+  st_ = r;
+  driver_.restore(r.phases);
+  if (!fs::exists(o_.out_dir + "/" + st_.restart))
+    throw RunError(o_.out_dir + "/" + st_.restart + ": the LAMMPS restart file to resume from is missing");
+  Start start;
+  start.file = st_.restart, start.from_restart = true;
+  return start;
+}
+
+void LammpsRun::log_start() const {
+  std::fprintf(log_.f, "%s rheodrum dem %s: %s run in %s on LAMMPS (%s), %lld beads, dt = %.6g s\n", now_text().c_str(),
+               RHEODRUM_VERSION, o_.resume ? "resumed" : (o_.init_from.empty() ? "fresh" : "chained"), o_.out_dir.c_str(),
+               command_.c_str(), static_cast<long long>(n_), c_.dt);
+  driver_.log_plan(o_.init_from);
+  std::string pair_law = law_.pair_style;
+  std::replace(pair_law.begin(), pair_law.end(), '\n', ';');
+  std::fprintf(log_.f, "  LAMMPS: %s; wall fix %s; one LAMMPS process for the run, its restart files every %lld steps (for --resume)\n",
+               pair_law.c_str(), law_.wall_model.c_str(), static_cast<long long>(c_.checkpoint_interval));
+  if (driver_.judging() && c_.spinup_until_steady)
+    std::fprintf(log_.f, "  past its minimum the spin-up goes on %lld steps at a time, and ends at the first of their "
+                 "ends where the flow is steady\n", static_cast<long long>(spinup_chunk_));
+  if (o_.resume) std::fprintf(log_.f, "  resuming at step %lld\n", static_cast<long long>(st_.step));
+  std::fflush(log_.f);
+}
+
+RunResult LammpsRun::run() {
+  Start start = this->start();
+  log_start();
+  progress_.emplace(driver_.phases().total(), static_cast<std::size_t>(n_), o_.quiet, log_.f);
+  first_ = measured_to_ = st_.step;
+  // A run killed half-way leaves dumps and measures past its last restart: they go, and it
+  // goes on from there. One LAMMPS process runs the rest of the run, phase after phase.
+  fs::remove_all(dumps_);
+  fs::create_directories(dumps_);
+  fs::remove(lammps_dir_ + "/bed.txt");
+  const std::string transcript = "lammps/in.session_from_" + std::to_string(st_.step) + ".lmp";
+  fs::remove(o_.out_dir + "/" + transcript);
+  start.step = st_.step;
+  lammps_.emplace(command_, o_.out_dir, transcript);
+  const Phases& ph = driver_.phases();
+  lammps_->send(setup_commands(start, c_, s_, law_, ph.settle, driver_.judging() ? driver_.judge_every() : 0),
+                [this](const std::string& line) { on_line(line); });
+  std::fprintf(log_.f, "  step %lld t = %.6g s: LAMMPS session started (%s)\n", static_cast<long long>(st_.step),
+               static_cast<double>(st_.step) * c_.dt, transcript.c_str());
+  run_phases();
+  lammps_->quit();
+  fs::remove_all(dumps_);
+  if (stopping()) return {false, st_.step - first_, rate()};
+  finish();
+  return {true, st_.step - first_, rate()};
+}
+
+// The settling, the spin-up (on in chunks past its minimum while it lasts until steady), the
+// sampling: each a LAMMPS run, up to the stop if one is asked for.
+void LammpsRun::run_phases() {
+  const Phases& ph = driver_.phases();
+  const std::int64_t spinup_min = driver_.plan().spinup_min, spinup_max = driver_.plan().spinup_max;
+  if (st_.step < ph.settle) run_to(until(ph.settle));
+  while (!stopping() && !driver_.sampling_decided()) {
+    run_to(until(st_.step < ph.settle + spinup_min ? ph.settle + spinup_min
+                                                   : std::min(st_.step + spinup_chunk_, ph.settle + spinup_max)));
+    // This engine may end the spin-up at the end of each of its runs.
+    if (driver_.end_spinup_if_due(st_.step)) {
+      progress_->set_total(ph.total());
+      commit(st_.step, st_.restart);
+    }
+  }
+  if (stopping() || st_.step >= ph.total()) return;
+  // Snapshots every sample_interval from the sampling's start (only the last when they are not written).
+  const std::int64_t from = c_.write_snapshots ? ph.sampling_start() : ph.total() - c_.sample_interval;
+  run_to(until(ph.total()), "variable sampling_from equal " + std::to_string(from) + "\n");
+}
+
+// LAMMPS's thermo lines: progress, and the periodic restarts up to the line's step complete
+// (LAMMPS writes them before its thermo line), each taken in and committed.
+void LammpsRun::on_line(const std::string& line) {
+  timing_.read(line);
+  std::istringstream in(line);
+  long long step = 0, atoms = 0;
+  double ke = 0;
+  if (!(in >> step >> atoms >> ke) || atoms != n_) return;  // not a thermo line
+  progress_->update(step, static_cast<double>(step) * c_.dt, driver_.phases().name(step - 1));
+  for (std::int64_t r = (st_.step / c_.checkpoint_interval + 1) * c_.checkpoint_interval; r <= step;
+       r += c_.checkpoint_interval) {
+    take_in(r);
+    commit(r, "lammps/restart_" + std::to_string(r) + ".bin");
+  }
+}
+
+void LammpsRun::run_to(std::int64_t last, const std::string& before) {
+  // After the first, a run goes on from the last one's forces (no setup, which would recompute
+  // them from the velocities at the end of a step instead of the half step).
+  const auto on_line = [this](const std::string& line) { this->on_line(line); };
+  lammps_->send(before + "run " + std::to_string(last - st_.step) + (first_run_ ? "" : " pre no post no") + "\n", on_line);
+  first_run_ = false;
+  take_in(last);
+  if (last % c_.checkpoint_interval != 0 || last == driver_.phases().total()) {
+    const std::string restart = "lammps/restart_" + std::to_string(last) + ".bin";
+    lammps_->send("write_restart " + restart + "\n", on_line);
+    commit(last, restart);
+  }
+}
+
+// What the run has taken in: its measures and dumps up to a step, each snapshot with the
+// verdict of the measures up to its step (as in our engine).
+void LammpsRun::take_in(std::int64_t upto) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<BedRow> bed;
+  if (driver_.judging() && fs::exists(lammps_dir_ + "/bed.txt")) bed = read_bed(lammps_dir_ + "/bed.txt", c_.dt);
+  std::size_t next = 0;
+  for (const auto& [step, suffix] : dumped_steps(dumps_)) {
+    if (step > upto) break;
+    if (driver_.judging()) add_measures(bed, next, step);
+    take_in_dump(step, suffix);
+  }
+  if (driver_.judging() && upto > driver_.phases().settle) add_measures(bed, next, upto);
+  convert_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void LammpsRun::add_measures(const std::vector<BedRow>& bed, std::size_t& next, std::int64_t upto) {
+  for (; next < bed.size() && bed[next].step <= upto; ++next) {
+    if (bed[next].step <= measured_to_) continue;
+    driver_.add_measure(bed[next].m, bed[next].step);
+    measured_to_ = bed[next].step, last_measure_ = bed[next].m, measured_ = true;
+  }
+}
+
+void LammpsRun::take_in_dump(std::int64_t step, const std::string& suffix) {
+  const Phases& ph = driver_.phases();
+  SnapshotData snap =
+      read_lammps_dumps(dumps_ + "/atoms." + suffix, c_.write_contacts ? dumps_ + "/contacts." + suffix : "", sp_);
+  if (static_cast<std::int64_t>(snap.particles()) != n_)
+    throw LammpsError(dumps_ + "/atoms." + suffix + ": holds " + std::to_string(snap.particles()) + " beads of " +
+                      std::to_string(n_) + " (LAMMPS lost beads through a fixed boundary?)");
+  set_attributes(snap, step);
+  if (c_.write_snapshots) {
+    const std::int64_t index = (step - ph.sampling_start()) / c_.sample_interval;
+    writer_.write(snap, SnapshotWriter::snapshot_name(index), index, driver_.snapshot_verdict());
+    writer_.write_xdmf(index, static_cast<std::size_t>(n_), static_cast<double>(ph.sampling_start()) * c_.dt,
+                       static_cast<double>(c_.sample_interval) * c_.dt);
+    ++converted_;
+  }
+  if (step == ph.total()) writer_.write(snap, final_file + std::string(".pending"), c_.snapshots);
+  for (const std::string& f : {dumps_ + "/atoms." + suffix, dumps_ + "/contacts." + suffix}) {
+    std::error_code ec;
+    const auto bytes = fs::file_size(f, ec);
+    if (!ec) dumped_bytes_ += static_cast<double>(bytes);
+    fs::remove(f, ec);
+  }
+}
+
+void LammpsRun::set_attributes(SnapshotData& snap, std::int64_t step) const {
+  const std::int64_t settle = driver_.phases().settle;
+  snap.time = static_cast<double>(step) * c_.dt;
+  snap.rpm = c_.rpm;
+  snap.omega = step > settle ? c_.omega() : 0.0;
+  snap.wall_angle = c_.omega() * c_.dt * static_cast<double>(std::max<std::int64_t>(step - settle, 0));
+  snap.dt = c_.dt;
+  snap.bead_diameter = sp_.bead_diameter, snap.bead_density = sp_.bead_density;
+  snap.drum_radius = sp_.drum_radius, snap.length_z = sp_.length_z, snap.gravity = c_.g;
+}
+
+// The run's state at `step`, resumable from `restart`; the restart file before it goes.
+void LammpsRun::commit(std::int64_t step, const std::string& restart) {
+  const std::string previous = st_.restart;
+  st_.step = step, st_.restart = restart, st_.phases = driver_.state();
+  write_state(o_.out_dir + "/" + lammps_state_file, st_);
+  if (!previous.empty() && previous != st_.restart) fs::remove(o_.out_dir + "/" + previous);
+  char kinetic[64] = "";
+  if (measured_) std::snprintf(kinetic, sizeof kinetic, ", kinetic %.6g J", last_measure_.kinetic);
+  std::fprintf(log_.f, "  step %lld t = %.6g s: checkpoint (%s)%s%s\n", static_cast<long long>(step),
+               static_cast<double>(step) * c_.dt, restart.c_str(), kinetic, driver_.verdict_note(step).c_str());
+  std::fflush(log_.f);
+}
+
+void LammpsRun::finish() {
+  const std::string pending = o_.out_dir + "/" + final_file + ".pending";
+  if (!fs::exists(pending)) throw LammpsError(o_.out_dir + ": LAMMPS left no final state");
+  commit_file(pending, o_.out_dir + "/" + final_file);
+  progress_->finish(st_.step, static_cast<double>(st_.step) * c_.dt);
+  driver_.log_summary();
+  std::fprintf(log_.f, "  LAMMPS in this invocation: %.4g s in its loops (%.3g s of them writing %lld snapshot dumps, "
+               "%.4g MB of text), %.3g s converting them into snapshots\n", timing_.loop_seconds, timing_.output_seconds,
+               static_cast<long long>(converted_), dumped_bytes_ / 1e6, convert_seconds_);
+  log_completion(log_.f, st_.step - first_, rate());
+}
+
+}  // namespace
+
 RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const LammpsOptions& lo) {
   if (c.homogenise_in_situ)
     throw ConfigError("homogenise.in_situ = true: the LAMMPS engine writes snapshots only; homogenise them with "
                       "`dem homogenise` (set homogenise.in_situ = false)");
-  const std::string command = lammps_command(lo);  // before anything is written: a missing LAMMPS says so first
-  prepare_run_directory(o, lammps_state_file);
-  if (o.resume && fs::exists(o.out_dir + "/" + final_file)) {
-    if (!o.quiet) std::fprintf(stderr, "%s: run already complete\n", o.out_dir.c_str());
-    return {true, 0, 0};
-  }
-  std::string init_restart, init_state;
-  if (!o.init_from.empty()) {
-    if (!fs::exists(o.init_from + "/" + final_file))
-      throw RunError(o.init_from + ": is not a finished run (no " + std::string(final_file) + "); cannot start from it");
-    init_restart = lammps_final_restart(o.init_from);
-    if (init_restart.empty()) init_state = o.init_from + "/" + final_file;  // a run of our engine
-  }
-  const std::string lammps_dir = o.out_dir + "/lammps", dumps = lammps_dir + "/dumps";
-  fs::create_directories(dumps);
-
-  SystemParameters sp = c.system_parameters();
-  const System s(sp);
-  const LammpsContactLaw law = lammps_contact_law(s);
-  const RunPlan plan = plan_run(c, !o.init_from.empty());
-  Phases ph = plan.phases;
-  const std::int64_t spinup_min = plan.spinup_min, spinup_max = plan.spinup_max;
-  RunState st;
-  st.sampling_decided = plan.sampling_decided;
-  const std::string engine_tag = "lammps";
-  st.fingerprint = fnv1a(o.init_from.data(), o.init_from.size(),
-                         fnv1a(c.source.data(), c.source.size(), fnv1a(engine_tag.data(), engine_tag.size())));
-
-  LogFile log(o.out_dir + "/log.txt");
-  write_case_file(o.out_dir, c.source);
-  const std::int64_t n = c.resolved_bead_count();
-  Judging judging = make_judging(c);
-  std::unique_ptr<SteadinessJudge>& judge = judging.judge;
-  const std::int64_t judge_every = judging.every;
-
-  // Past the spin-up's minimum, a spin-up until steady goes on in tenths of a revolution: the
-  // verdict at the end of each decides whether sampling starts.
-  const std::int64_t spinup_chunk = std::max(c.checkpoint_interval, 10 * judge_every);
-  Start start;
-  if (o.resume) {
-    const RunState r = read_state(o.out_dir + "/" + lammps_state_file);
-    if (r.fingerprint != st.fingerprint)
-      throw RunError(o.out_dir + "/" + lammps_state_file +
-                     ": belongs to a different case, overrides or starting state; resume with the same ones");
-    st = r;
-    if (judge && !st.judge.empty()) judge->restore(st.judge);
-    if (!st.sampling_decided) ph.spinup = spinup_max;
-    else ph.spinup = st.spinup;
-    if (!fs::exists(o.out_dir + "/" + st.restart))
-      throw RunError(o.out_dir + "/" + st.restart + ": the LAMMPS restart file to resume from is missing");
-    start.file = st.restart, start.from_restart = true;
-  } else if (!init_restart.empty()) {
-    start.file = fs::absolute(init_restart).string(), start.from_restart = true, start.reset_clock = true;
-  } else {
-    SnapshotData state;
-    if (!init_state.empty()) {
-      state = read_snapshot(init_state, false, true);
-      if (static_cast<std::int64_t>(state.particles()) != n)
-        throw RunError(init_state + ": holds " + std::to_string(state.particles()) + " beads, the case needs " +
-                       std::to_string(n));
-    } else {
-      System filled(sp);
-      fill_beads(c, filled.particles());
-      state = capture_snapshot(filled, 0.0, false);
-      state.path = "the lattice fill of " + o.out_dir;
-    }
-    write_lammps_data(lammps_dir + "/start.data", state, sp);
-    start.file = "lammps/start.data", start.reset_clock = true;
-  }
-
-  std::fprintf(log.f, "%s rheodrum dem %s: %s run in %s on LAMMPS (%s), %lld beads, dt = %.6g s\n", now_text().c_str(),
-               RHEODRUM_VERSION, o.resume ? "resumed" : (o.init_from.empty() ? "fresh" : "chained"), o.out_dir.c_str(),
-               command.c_str(), static_cast<long long>(n), c.dt);
-  log_phases(log.f, ph, spinup_min, spinup_max, c, o.init_from);
-  std::string pair_law = law.pair_style;
-  std::replace(pair_law.begin(), pair_law.end(), '\n', ';');
-  std::fprintf(log.f, "  LAMMPS: %s; wall fix %s; one LAMMPS process for the run, its restart files every %lld steps (for --resume)\n",
-               pair_law.c_str(), law.wall_model.c_str(), static_cast<long long>(c.checkpoint_interval));
-  if (judge) {
-    log_judging(log.f, judge_every, c);
-    if (c.spinup_until_steady)
-      std::fprintf(log.f, "  past its minimum the spin-up goes on %lld steps at a time, and ends at the first of their "
-                   "ends where the flow is steady\n", static_cast<long long>(spinup_chunk));
-  }
-  if (o.resume) std::fprintf(log.f, "  resuming at step %lld\n", static_cast<long long>(st.step));
-  std::fflush(log.f);
-
-  SnapshotWriter writer(o.out_dir, {c.rpm, c.source, c.write_contacts});
-  const double dt_sample = static_cast<double>(c.sample_interval) * c.dt;
-  Progress progress(ph.total(), static_cast<std::size_t>(n), o.quiet, log.f);
-  LammpsTiming timing;
-  double convert_seconds = 0, dumped_bytes = 0;
-  std::int64_t converted = 0;
-  const std::int64_t first = st.step;
-  BedMeasures last_measure;
-  bool measured = false;
-
-  const auto snapshot_attributes = [&](SnapshotData& snap, std::int64_t step) {
-    snap.time = static_cast<double>(step) * c.dt;
-    snap.rpm = c.rpm;
-    snap.omega = step > ph.settle ? c.omega() : 0.0;
-    snap.wall_angle = c.omega() * c.dt * static_cast<double>(std::max<std::int64_t>(step - ph.settle, 0));
-    snap.dt = c.dt;
-    snap.bead_diameter = sp.bead_diameter, snap.bead_density = sp.bead_density;
-    snap.drum_radius = sp.drum_radius, snap.length_z = sp.length_z, snap.gravity = c.g;
-  };
-
-  // What the run has taken in: its measures and dumps up to a step, then the state that resumes
-  // from that step's restart file.
-  std::int64_t measured_to = st.step;
-  const auto take_in = [&](std::int64_t upto) {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::vector<BedRow> bed;
-    if (judge && fs::exists(lammps_dir + "/bed.txt")) bed = read_bed(lammps_dir + "/bed.txt", c.dt);
-    std::size_t next = 0;
-    const auto add_measures_to = [&](std::int64_t step) {
-      for (; next < bed.size() && bed[next].step <= step; ++next) {
-        if (bed[next].step <= measured_to) continue;
-        const bool was = judge->verdict().steady;
-        judge->add(bed[next].m);
-        measured_to = bed[next].step, last_measure = bed[next].m, measured = true;
-        const SteadinessVerdict& v = judge->verdict();
-        if (v.judged && v.steady != was)
-          std::fprintf(log.f, "  t = %.6g s (%s): %s\n", bed[next].m.time, ph.name(bed[next].step - 1), v.text().c_str());
-      }
-    };
-    // Each snapshot carries the verdict of the measures up to its step, as in run_case.
-    for (const auto& [step, suffix] : dumped_steps(dumps)) {
-      if (step > upto) break;
-      if (judge) add_measures_to(step);
-      SnapshotData snap =
-          read_lammps_dumps(dumps + "/atoms." + suffix, c.write_contacts ? dumps + "/contacts." + suffix : "", sp);
-      if (static_cast<std::int64_t>(snap.particles()) != n)
-        throw LammpsError(dumps + "/atoms." + suffix + ": holds " + std::to_string(snap.particles()) + " beads of " +
-                          std::to_string(n) + " (LAMMPS lost beads through a fixed boundary?)");
-      snapshot_attributes(snap, step);
-      const std::int64_t index = (step - ph.sampling_start()) / c.sample_interval;
-      if (c.write_snapshots) {
-        std::vector<std::pair<std::string, double>> verdict;
-        if (judge) {
-          const SteadinessVerdict& v = judge->verdict();
-          verdict = verdict_attributes(v);
-          st.steady_snapshots += v.judged && v.steady;
-        }
-        writer.write(snap, SnapshotWriter::snapshot_name(index), index, verdict);
-        writer.write_xdmf(index, static_cast<std::size_t>(n), static_cast<double>(ph.sampling_start()) * c.dt, dt_sample);
-        ++converted;
-      }
-      if (step == ph.total()) writer.write(snap, final_file + std::string(".pending"), c.snapshots);
-      for (const std::string& f : {dumps + "/atoms." + suffix, dumps + "/contacts." + suffix}) {
-        std::error_code ec;
-        const auto bytes = fs::file_size(f, ec);
-        if (!ec) dumped_bytes += static_cast<double>(bytes);
-        fs::remove(f, ec);
-      }
-    }
-    if (judge && upto > ph.settle) add_measures_to(upto);
-    convert_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  const auto commit = [&](std::int64_t step, const std::string& restart) {
-    const std::string previous = st.restart;
-    st.step = step, st.restart = restart, st.spinup = ph.spinup;
-    if (judge) st.judge = judge->serialise();
-    write_state(o.out_dir + "/" + lammps_state_file, st);
-    if (!previous.empty() && previous != st.restart) fs::remove(o.out_dir + "/" + previous);
-    char kinetic[64] = "";
-    if (measured) std::snprintf(kinetic, sizeof kinetic, ", kinetic %.6g J", last_measure.kinetic);
-    const bool turning = step > ph.settle;
-    std::fprintf(log.f, "  step %lld t = %.6g s: checkpoint (%s)%s%s%s\n", static_cast<long long>(step),
-                 static_cast<double>(step) * c.dt, restart.c_str(), kinetic, judge && turning ? "; " : "",
-                 judge && turning ? judge->verdict().text().c_str() : "");
-    std::fflush(log.f);
-  };
-
-  // A run killed half-way leaves dumps and measures past its last restart: they go, and it
-  // goes on from there. One LAMMPS process runs the rest of the run, phase after phase.
-  fs::remove_all(dumps);
-  fs::create_directories(dumps);
-  fs::remove(lammps_dir + "/bed.txt");
-  const std::string transcript = "lammps/in.session_from_" + std::to_string(st.step) + ".lmp";
-  fs::remove(o.out_dir + "/" + transcript);
-  start.step = st.step;
-  LammpsSession lammps(command, o.out_dir, transcript);
-  const auto on_line = [&](const std::string& line) {
-    timing.read(line);
-    std::istringstream in(line);
-    long long step = 0, atoms = 0;
-    double ke = 0;
-    if (!(in >> step >> atoms >> ke) || atoms != n) return;  // not a thermo line
-    progress.update(step, static_cast<double>(step) * c.dt, ph.name(step - 1));
-    // The periodic restarts up to this step are complete (LAMMPS writes them before its thermo line).
-    for (std::int64_t r = (st.step / c.checkpoint_interval + 1) * c.checkpoint_interval; r <= step;
-         r += c.checkpoint_interval) {
-      take_in(r);
-      commit(r, "lammps/restart_" + std::to_string(r) + ".bin");
-    }
-  };
-  lammps.send(setup_commands(start, c, s, law, ph.settle, judge ? judge_every : 0), on_line);
-  std::fprintf(log.f, "  step %lld t = %.6g s: LAMMPS session started (%s)\n", static_cast<long long>(st.step),
-               static_cast<double>(st.step) * c.dt, transcript.c_str());
-  bool first_run = true;
-  const auto run_to = [&](std::int64_t last, const std::string& before = "") {
-    // After the first, a run goes on from the last one's forces (no setup, which would recompute
-    // them from the velocities at the end of a step instead of the half step).
-    lammps.send(before + "run " + std::to_string(last - st.step) + (first_run ? "" : " pre no post no") + "\n", on_line);
-    first_run = false;
-    take_in(last);
-    if (last % c.checkpoint_interval != 0 || last == ph.total()) {
-      const std::string restart = "lammps/restart_" + std::to_string(last) + ".bin";
-      lammps.send("write_restart " + restart + "\n", on_line);
-      commit(last, restart);
-    }
-  };
-  const auto stopping = [&] { return o.stop_at >= 0 && st.step >= o.stop_at && st.step < ph.total(); };
-  const auto until = [&](std::int64_t last) { return o.stop_at > st.step ? std::min(last, o.stop_at) : last; };
-
-  if (st.step < ph.settle) run_to(until(ph.settle));
-  while (!stopping() && !st.sampling_decided) {
-    run_to(until(st.step < ph.settle + spinup_min ? ph.settle + spinup_min
-                                                  : std::min(st.step + spinup_chunk, ph.settle + spinup_max)));
-    if (st.step - ph.settle < spinup_min) continue;
-    const bool steady = judge && judge->verdict().steady;
-    if (steady || st.step - ph.settle >= spinup_max) {
-      st.sampling_decided = true;
-      ph.spinup = st.step - ph.settle;
-      progress.set_total(ph.total());
-      log_spinup_end(log.f, static_cast<double>(st.step) * c.dt, ph, c, steady);
-      commit(st.step, st.restart);
-    }
-  }
-  if (!stopping() && st.step < ph.total()) {
-    // Snapshots every sample_interval from the sampling's start (only the last when they are not written).
-    const std::int64_t from = c.write_snapshots ? ph.sampling_start() : ph.total() - c.sample_interval;
-    run_to(until(ph.total()), "variable sampling_from equal " + std::to_string(from) + "\n");
-  }
-  lammps.quit();
-  fs::remove_all(dumps);
-  if (stopping()) {
-    const double rate = timing.loop_seconds > 0 ? timing.particle_steps / timing.loop_seconds : 0;
-    return {false, st.step - first, rate};
-  }
-  const std::string pending = o.out_dir + "/" + final_file + ".pending";
-  if (!fs::exists(pending)) throw LammpsError(o.out_dir + ": LAMMPS left no final state");
-  commit_file(pending, o.out_dir + "/" + final_file);
-  progress.finish(st.step, static_cast<double>(st.step) * c.dt);
-  const double rate = timing.loop_seconds > 0 ? timing.particle_steps / timing.loop_seconds : 0;
-  if (judge)
-    log_steadiness_summary(log.f, ph, c, st.steady_snapshots, judge->verdict());
-  std::fprintf(log.f, "  LAMMPS in this invocation: %.4g s in its loops (%.3g s of them writing %lld snapshot dumps, "
-               "%.4g MB of text), %.3g s converting them into snapshots\n", timing.loop_seconds, timing.output_seconds,
-               static_cast<long long>(converted), dumped_bytes / 1e6, convert_seconds);
-  std::fprintf(log.f, "%s complete: %lld steps in this invocation, %.4g particle-steps/s\n\n", now_text().c_str(),
-               static_cast<long long>(st.step - first), rate);
-  return {true, st.step - first, rate};
+  lammps_command(lo);  // before anything is written: a missing LAMMPS says so first
+  if (!open_run_directory(o, lammps_state_file)) return {true, 0, 0};
+  LammpsRun run(c, o, lo);
+  return run.run();
 }
 
 }  // namespace rheodrum
