@@ -200,20 +200,10 @@ SystemParameters CaseConfig::system_parameters() const {
   return p;
 }
 
-CaseConfig parse_case(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
-  toml::table t;
-  try {
-    t = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << origin << ":" << e.source().begin.line << ":" << e.source().begin.column
-        << ": malformed TOML: " << e.description();
-    throw ConfigError(msg.str());
-  }
-  for (const auto& o : overrides) apply_override(t, o, origin);
+namespace {
 
-  Reader r(t, origin);
-  CaseConfig c;
+// The drum, the beads, gravity, the materials, the contact law, the integration and the start.
+void read_physics(Reader& r, CaseConfig& c) {
   c.drum_diameter = r.number("drum.diameter", positive);
   c.length = r.number("drum.length", positive);
   c.rpm = r.number("drum.rpm", non_negative);
@@ -235,8 +225,12 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
   c.seed = static_cast<std::uint64_t>(r.integer("initial.seed", 0));
   c.initial_speed = r.number("initial.velocity", non_negative);
   c.settle_time = r.number("initial.settle_time", non_negative);
-  // Spin-up and sampling in seconds and steps, or in revolutions of the case's speed (the
-  // longer spin-up of the two holds); resolved here, so the rest of the code sees seconds/steps.
+}
+
+// The run's phases (spin-up and sampling in seconds and steps, or in revolutions of the case's
+// speed: the longer spin-up of the two holds), resolved here, so that the rest of the code sees
+// seconds and steps; the steadiness tolerances; the checkpoints.
+void read_phases(Reader& r, CaseConfig& c) {
   const double period = c.rpm > 0 ? 60.0 / c.rpm : INFINITY;
   const bool spin_revs = r.has("run.spinup_revolutions");
   c.spinup_time = r.number("run.spinup_time", non_negative, spin_revs ? std::optional<double>(0.0) : std::nullopt);
@@ -273,6 +267,10 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
     c.sample_interval = r.integer("run.sample_interval", 1);
   }
   c.checkpoint_interval = r.integer("run.checkpoint_interval", 1, 100000);
+}
+
+// What the run writes and homogenises, and the speeds of a sweep.
+void read_outputs(Reader& r, CaseConfig& c) {
   c.write_contacts = r.boolean("output.contacts", true);
   c.write_snapshots = r.boolean("output.snapshots", true);
   c.homogenise_in_situ = r.boolean("homogenise.in_situ", false);
@@ -282,9 +280,10 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
   c.homogenise_axial_gradient = r.choice("homogenise.axial_gradient", {"zero", "regressed"}, "zero");
   c.homogenise_min_beads = r.number("homogenise.min_beads", non_negative, 10.0);
   c.sweep_rpm = r.numbers("sweep.rpm", non_negative, {c.rpm});
-  r.reject_unknown();
+}
 
-  // Relations between keys.
+// Relations between keys.
+void check_relations(Reader& r, const CaseConfig& c) {
   if (c.drum_diameter < 4 * c.bead_diameter)
     r.fail("drum.diameter", "= " + fmt(c.drum_diameter) + " must be at least 4 bead diameters (" +
                                 fmt(4 * c.bead_diameter) + " m)");
@@ -292,6 +291,30 @@ CaseConfig parse_case(const std::string& text, const std::string& origin, const 
   if (c.length < min_length)
     r.fail("drum.length", "= " + fmt(c.length) + " must be at least 3 (1 + neighbour.skin) d = " + fmt(min_length) + " m");
   if (c.resolved_bead_count() < 1) r.fail("drum.fill", "gives no beads at all");
+
+}
+
+}  // namespace
+
+CaseConfig parse_case(const std::string& text, const std::string& origin, const std::vector<std::string>& overrides) {
+  toml::table t;
+  try {
+    t = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << origin << ":" << e.source().begin.line << ":" << e.source().begin.column
+        << ": malformed TOML: " << e.description();
+    throw ConfigError(msg.str());
+  }
+  for (const auto& o : overrides) apply_override(t, o, origin);
+
+  Reader r(t, origin);
+  CaseConfig c;
+  read_physics(r, c);
+  read_phases(r, c);
+  read_outputs(r, c);
+  r.reject_unknown();
+  check_relations(r, c);
 
   std::ostringstream resolved;
   resolved << toml::toml_formatter{t};

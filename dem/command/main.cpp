@@ -245,137 +245,194 @@ int info_command(const std::string& case_path, const std::vector<std::string>& o
   return 0;
 }
 
+// `dem run`'s own options beside the common ones.
+struct RunCli {
+  CommonOptions common;
+  std::string init_from;
+  long long stop_at = -1;
+};
+CLI::App* add_run(CLI::App& app, RunCli& o) {
+  CLI::App* run = app.add_subcommand("run", "Run one case: fill/settle (or --init), spin up, sample snapshots");
+  add_common(run, o.common);
+  run->add_option("--init", o.init_from, "Start from the final state of a finished run in this directory (no settling)");
+  run->add_option("--stop-at", o.stop_at, "Stop after checkpointing at this step (testing restarts)")->group("");
+  return run;
+}
+void run_command(const RunCli& r) {
+  const CommonOptions& co = r.common;
+  const CaseConfig c = load_case(co.case_path, co.overrides);
+  RunOptions o{co.out_dir, co.threads, co.resume, r.init_from, r.stop_at, co.quiet, co.fixed_threads};
+  report(co.out_dir, run_with(co, c, o));
+}
+
+struct SweepCli {
+  CommonOptions common;
+  bool dry_run = false;
+  double rate = 0;
+};
+CLI::App* add_sweep(CLI::App& app, SweepCli& o) {
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run every speed of sweep.rpm in order, each from the previous one's final state, in DIR/rpmNN");
+  add_common(sweep, o.common);
+  sweep->add_flag("--dry-run", o.dry_run, "Print the plan (steps, particle-steps) and a wall-time estimate; run nothing");
+  sweep->add_option("--rate", o.rate, "Particle-steps/s for the estimate (e.g. from bench/dem-throughput); "
+                                      "default: the last rate logged in DIR, if any")->check(CLI::PositiveNumber);
+  return sweep;
+}
+
+struct ContactCli {
+  std::string case_path = RHEODRUM_DEFAULT_CASE, pair = "bead-bead", model, engine = "native";
+  CollisionSetup setup;
+  double dt = 0;
+  bool no_clip = false;
+  LammpsOptions lammps;
+};
+CLI::App* add_contact(CLI::App& app, ContactCli& o) {
+  CLI::App* contact = app.add_subcommand("contact", "Measure one collision: restitution, duration, tangential restitution");
+  contact->add_option("--case", o.case_path, "Case file giving materials and time step")->capture_default_str();
+  contact->add_option("--pair", o.pair, "bead-bead or bead-wall")->check(CLI::IsMember({"bead-bead", "bead-wall"}))
+      ->capture_default_str();
+  contact->add_option("--speed", o.setup.speed, "Approach speed [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
+  contact->add_option("--angle", o.setup.angle_deg, "Angle between approach velocity and normal [deg]")
+      ->check(CLI::Range(0.0, 89.999))->capture_default_str();
+  contact->add_option("--dt", o.dt, "Time step [s] (default: the case's integration.dt)")->check(CLI::PositiveNumber);
+  contact->add_flag("--no-clip", o.no_clip, "Let the normal force pull (the pure linear law)");
+  contact->add_option("--model", o.model, "Tangential parameters: paper or yade")->check(CLI::IsMember({"paper", "yade"}));
+  add_engine(contact, o.engine, o.lammps);
+  return contact;
+}
+
+struct InfoCli {
+  std::string case_path;
+  std::vector<std::string> overrides;
+};
+CLI::App* add_info(CLI::App& app, InfoCli& o) {
+  CLI::App* info = app.add_subcommand("info", "Print a case's derived quantities: bead count, mass, pair parameters");
+  info->add_option("case", o.case_path, "Case file (TOML)")->required();
+  info->add_option("--set", o.overrides, "Override a case key: section.key=value");
+  return info;
+}
+
+struct LammpsDataCli {
+  std::string state, out;
+};
+CLI::App* add_lammps_data(CLI::App& app, LammpsDataCli& o) {
+  CLI::App* data = app.add_subcommand("lammps-data", "A state (final.h5 or a snapshot) as a LAMMPS data file (atom_style sphere)");
+  data->add_option("state", o.state, "final.h5 or snapshot_NNNNN.h5")->required()->check(CLI::ExistingFile);
+  data->add_option("out", o.out, "The data file to write")->required();
+  return data;
+}
+void lammps_data_command(const LammpsDataCli& o) {
+  SnapshotData state = read_snapshot(o.state, false, true);
+  SystemParameters p;
+  p.drum_radius = state.drum_radius, p.length_z = state.length_z;
+  p.bead_diameter = state.bead_diameter, p.bead_density = state.bead_density;
+  write_lammps_data(o.out, state, p);
+  std::printf("%s: %zu beads\n", o.out.c_str(), state.particles());
+}
+
+struct HomogeniseCli {
+  std::vector<std::string> runs;
+  std::string out = "dem.h5", kernel = "box", protocol = "stream", regression = "per-component", axial = "zero";
+  HomogeniserOptions hom;
+};
+CLI::App* add_homogenise(CLI::App& app, HomogeniseCli& o) {
+  CLI::App* homog = app.add_subcommand("homogenise", "Snapshots of runs -> continuum fields on bins (dem.h5, SPEC 3)");
+  homog->add_option("runs", o.runs, "Run directories (each: one speed)")->required();
+  homog->add_option("-o,--out", o.out, "Output file")->capture_default_str();
+  homog->add_option("--bin", o.hom.bin_size, "Bin size in bead diameters")->capture_default_str();
+  homog->add_option("--kernel", o.kernel, "Averaging kernel")->check(CLI::IsMember({"box", "lucy", "gauss"}))
+      ->capture_default_str();
+  homog->add_option("--protocol", o.protocol, "stream: pool all snapshots; groups: the reference study's groups")
+      ->check(CLI::IsMember({"stream", "groups"}))->capture_default_str();
+  homog->add_option("--group-size", o.hom.group_size, "Snapshots per group (groups protocol)")->capture_default_str();
+  homog->add_option("--regression", o.regression, "Velocity-gradient regression")
+      ->check(CLI::IsMember({"per-component", "least-squares"}))->capture_default_str();
+  homog->add_option("--axial-gradient", o.axial,
+                    "The axial row of L (dv_z/dx, dv_z/dy): zero (the mean flow is plane) or regressed")
+      ->check(CLI::IsMember({"zero", "regressed"}))->capture_default_str();
+  homog->add_option("--min-beads", o.hom.min_beads, "Beads per snapshot below which a bin is flagged")->capture_default_str();
+  return homog;
+}
+
+// What homogenising a run gave, on stderr: its cost, its errors, its steadiness.
+void report_homogenised(const std::string& dir, const HomogenisedRun& r, double secs) {
+  std::fprintf(stderr, "homogenise: %s: %lld snapshots, %lld contacts in %.2f s (%.3g contacts/s)\n", dir.c_str(),
+               static_cast<long long>(r.snapshots), static_cast<long long>(r.contacts), secs,
+               static_cast<double>(r.contacts) / secs);
+  if (r.errors.blocks > 0)
+    std::fprintf(stderr, "homogenise: %s: errors by batch means: autocorrelation time %.3g snapshots, %lld blocks of %lld; "
+                 "smallest I resolved at 2 sigma: %.3g\n", dir.c_str(), r.errors.autocorrelation_snapshots,
+                 static_cast<long long>(r.errors.blocks), static_cast<long long>(r.errors.block_length),
+                 r.errors.smallest_resolved_I);
+  else
+    std::fprintf(stderr, "homogenise: %s: no errors: autocorrelation time %.3g snapshots leaves fewer than 4 blocks of %lld\n",
+                 dir.c_str(), r.errors.autocorrelation_snapshots, static_cast<long long>(r.errors.block_length));
+  if (r.steady_snapshots >= 0)
+    std::fprintf(stderr, "homogenise: %s: %lld of the %lld snapshots taken when the run judged the flow steady%s\n",
+                 dir.c_str(), static_cast<long long>(r.steady_snapshots), static_cast<long long>(r.snapshots),
+                 r.steady_snapshots < r.snapshots ? " (see its log.txt)" : "");
+  else
+    std::fprintf(stderr, "homogenise: %s: its snapshots carry no steadiness verdict (an older run)\n", dir.c_str());
+}
+
+void homogenise_command(HomogeniseCli& o) {
+  HomogeniserOptions& hom = o.hom;
+  hom.kernel = kernel_shape(o.kernel);
+  hom.protocol = o.protocol == "stream" ? TimeProtocol::Stream : TimeProtocol::Groups;
+  hom.regression = o.regression == "per-component" ? Regression::PerComponent : Regression::LeastSquares;
+  hom.axial_gradient = o.axial == "zero" ? AxialGradient::Zero : AxialGradient::Regressed;
+  if (!(hom.bin_size > 0)) throw ConfigError("--bin = " + std::to_string(hom.bin_size) + " must be > 0 (bead diameters)");
+  std::vector<HomogenisedRun> runs;
+  for (const auto& dir : o.runs) {
+    const auto t0 = std::chrono::steady_clock::now();
+    runs.push_back(homogenise(run_snapshots(dir), hom, dir));
+    report_homogenised(dir, runs.back(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (runs.size() > 1 && !(runs.back().geometry == runs.front().geometry))
+      throw std::invalid_argument(dir + ": is another drum than " + runs.front().source +
+                                  "; one dem.h5 holds runs of one drum");
+  }
+  write_fields(o.out, runs, hom);
+  std::printf("%s: %zu run(s) written\n", o.out.c_str(), runs.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"rheodrum DEM: glass beads in a rotating drum (see README.md)"};
   app.set_version_flag("--version", std::string("rheodrum dem ") + RHEODRUM_VERSION);
   app.require_subcommand(1);
-
-  CommonOptions run_o;
-  std::string init_from;
-  long long stop_at = -1;
-  CLI::App* run = app.add_subcommand("run", "Run one case: fill/settle (or --init), spin up, sample snapshots");
-  add_common(run, run_o);
-  run->add_option("--init", init_from, "Start from the final state of a finished run in this directory (no settling)");
-  run->add_option("--stop-at", stop_at, "Stop after checkpointing at this step (testing restarts)")->group("");
-
-  CommonOptions sweep_o;
-  CLI::App* sweep = app.add_subcommand(
-      "sweep", "Run every speed of sweep.rpm in order, each from the previous one's final state, in DIR/rpmNN");
-  add_common(sweep, sweep_o);
-  bool dry_run = false;
-  double rate = 0;
-  sweep->add_flag("--dry-run", dry_run, "Print the plan (steps, particle-steps) and a wall-time estimate; run nothing");
-  sweep->add_option("--rate", rate, "Particle-steps/s for the estimate (e.g. from bench/dem-throughput); "
-                                    "default: the last rate logged in DIR, if any")->check(CLI::PositiveNumber);
-
-  std::string contact_case = RHEODRUM_DEFAULT_CASE, pair = "bead-bead", model;
-  CollisionSetup setup;
-  double dt = 0;
-  bool no_clip = false;
-  CLI::App* contact = app.add_subcommand("contact", "Measure one collision: restitution, duration, tangential restitution");
-  contact->add_option("--case", contact_case, "Case file giving materials and time step")->capture_default_str();
-  contact->add_option("--pair", pair, "bead-bead or bead-wall")->check(CLI::IsMember({"bead-bead", "bead-wall"}))
-      ->capture_default_str();
-  contact->add_option("--speed", setup.speed, "Approach speed [m/s]")->check(CLI::PositiveNumber)->capture_default_str();
-  contact->add_option("--angle", setup.angle_deg, "Angle between approach velocity and normal [deg]")
-      ->check(CLI::Range(0.0, 89.999))->capture_default_str();
-  contact->add_option("--dt", dt, "Time step [s] (default: the case's integration.dt)")->check(CLI::PositiveNumber);
-  contact->add_flag("--no-clip", no_clip, "Let the normal force pull (the pure linear law)");
-  contact->add_option("--model", model, "Tangential parameters: paper or yade")->check(CLI::IsMember({"paper", "yade"}));
-  std::string contact_engine = "native";
-  LammpsOptions contact_lammps;
-  add_engine(contact, contact_engine, contact_lammps);
-
-  std::string info_case;
-  std::vector<std::string> info_overrides;
-  CLI::App* info = app.add_subcommand("info", "Print a case's derived quantities: bead count, mass, pair parameters");
-  info->add_option("case", info_case, "Case file (TOML)")->required();
-  info->add_option("--set", info_overrides, "Override a case key: section.key=value");
-
-  std::string data_state, data_out;
-  CLI::App* data = app.add_subcommand("lammps-data", "A state (final.h5 or a snapshot) as a LAMMPS data file (atom_style sphere)");
-  data->add_option("state", data_state, "final.h5 or snapshot_NNNNN.h5")->required()->check(CLI::ExistingFile);
-  data->add_option("out", data_out, "The data file to write")->required();
-
-  std::vector<std::string> hom_runs;
-  std::string hom_out = "dem.h5", hom_kernel = "box", hom_protocol = "stream", hom_regression = "per-component",
-              hom_axial = "zero";
-  HomogeniserOptions hom;
-  CLI::App* homog = app.add_subcommand("homogenise", "Snapshots of runs -> continuum fields on bins (dem.h5, SPEC 3)");
-  homog->add_option("runs", hom_runs, "Run directories (each: one speed)")->required();
-  homog->add_option("-o,--out", hom_out, "Output file")->capture_default_str();
-  homog->add_option("--bin", hom.bin_size, "Bin size in bead diameters")->capture_default_str();
-  homog->add_option("--kernel", hom_kernel, "Averaging kernel")->check(CLI::IsMember({"box", "lucy", "gauss"}))
-      ->capture_default_str();
-  homog->add_option("--protocol", hom_protocol, "stream: pool all snapshots; groups: the reference study's groups")
-      ->check(CLI::IsMember({"stream", "groups"}))->capture_default_str();
-  homog->add_option("--group-size", hom.group_size, "Snapshots per group (groups protocol)")->capture_default_str();
-  homog->add_option("--regression", hom_regression, "Velocity-gradient regression")
-      ->check(CLI::IsMember({"per-component", "least-squares"}))->capture_default_str();
-  homog->add_option("--axial-gradient", hom_axial,
-                    "The axial row of L (dv_z/dx, dv_z/dy): zero (the mean flow is plane) or regressed")
-      ->check(CLI::IsMember({"zero", "regressed"}))->capture_default_str();
-  homog->add_option("--min-beads", hom.min_beads, "Beads per snapshot below which a bin is flagged")->capture_default_str();
-
+  RunCli run_o;
+  SweepCli sweep_o;
+  ContactCli contact_o;
+  InfoCli info_o;
+  LammpsDataCli data_o;
+  HomogeniseCli homog_o;
+  CLI::App* run = add_run(app, run_o);
+  CLI::App* sweep = add_sweep(app, sweep_o);
+  CLI::App* contact = add_contact(app, contact_o);
+  CLI::App* info = add_info(app, info_o);
+  CLI::App* data = add_lammps_data(app, data_o);
+  CLI::App* homog = add_homogenise(app, homog_o);
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (*run) {
-      const CaseConfig c = load_case(run_o.case_path, run_o.overrides);
-      RunOptions o{run_o.out_dir, run_o.threads, run_o.resume, init_from, stop_at, run_o.quiet, run_o.fixed_threads};
-      report(run_o.out_dir, run_with(run_o, c, o));
-    } else if (*sweep && dry_run) {
-      return sweep_plan(sweep_o.case_path, sweep_o.overrides, sweep_o.out_dir, rate);
+      run_command(run_o);
+    } else if (*sweep && sweep_o.dry_run) {
+      const CommonOptions& co = sweep_o.common;
+      return sweep_plan(co.case_path, co.overrides, co.out_dir, sweep_o.rate);
     } else if (*sweep) {
-      run_sweep(sweep_o);
+      run_sweep(sweep_o.common);
     } else if (*homog) {
-      hom.kernel = kernel_shape(hom_kernel);
-      hom.protocol = hom_protocol == "stream" ? TimeProtocol::Stream : TimeProtocol::Groups;
-      hom.regression = hom_regression == "per-component" ? Regression::PerComponent : Regression::LeastSquares;
-      hom.axial_gradient = hom_axial == "zero" ? AxialGradient::Zero : AxialGradient::Regressed;
-      if (!(hom.bin_size > 0)) throw ConfigError("--bin = " + std::to_string(hom.bin_size) + " must be > 0 (bead diameters)");
-      std::vector<HomogenisedRun> runs;
-      for (const auto& dir : hom_runs) {
-        const auto t0 = std::chrono::steady_clock::now();
-        runs.push_back(homogenise(run_snapshots(dir), hom, dir));
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const auto& r = runs.back();
-        std::fprintf(stderr, "homogenise: %s: %lld snapshots, %lld contacts in %.2f s (%.3g contacts/s)\n", dir.c_str(),
-                     static_cast<long long>(r.snapshots), static_cast<long long>(r.contacts), secs,
-                     static_cast<double>(r.contacts) / secs);
-        if (r.errors.blocks > 0)
-          std::fprintf(stderr, "homogenise: %s: errors by batch means: autocorrelation time %.3g snapshots, %lld blocks of %lld; "
-                       "smallest I resolved at 2 sigma: %.3g\n", dir.c_str(), r.errors.autocorrelation_snapshots,
-                       static_cast<long long>(r.errors.blocks), static_cast<long long>(r.errors.block_length),
-                       r.errors.smallest_resolved_I);
-        else
-          std::fprintf(stderr, "homogenise: %s: no errors: autocorrelation time %.3g snapshots leaves fewer than 4 blocks of %lld\n",
-                       dir.c_str(), r.errors.autocorrelation_snapshots, static_cast<long long>(r.errors.block_length));
-        if (r.steady_snapshots >= 0)
-          std::fprintf(stderr, "homogenise: %s: %lld of the %lld snapshots taken when the run judged the flow steady%s\n",
-                       dir.c_str(), static_cast<long long>(r.steady_snapshots), static_cast<long long>(r.snapshots),
-                       r.steady_snapshots < r.snapshots ? " (see its log.txt)" : "");
-        else
-          std::fprintf(stderr, "homogenise: %s: its snapshots carry no steadiness verdict (an older run)\n", dir.c_str());
-        if (runs.size() > 1 && !(r.geometry == runs.front().geometry))
-          throw std::invalid_argument(dir + ": is another drum than " + runs.front().source +
-                                      "; one dem.h5 holds runs of one drum");
-      }
-      write_fields(hom_out, runs, hom);
-      std::printf("%s: %zu run(s) written\n", hom_out.c_str(), runs.size());
+      homogenise_command(homog_o);
     } else if (*data) {
-      SnapshotData state = read_snapshot(data_state, false, true);
-      SystemParameters p;
-      p.drum_radius = state.drum_radius, p.length_z = state.length_z;
-      p.bead_diameter = state.bead_diameter, p.bead_density = state.bead_density;
-      write_lammps_data(data_out, state, p);
-      std::printf("%s: %zu beads\n", data_out.c_str(), state.particles());
+      lammps_data_command(data_o);
     } else if (*info) {
-      return info_command(info_case, info_overrides);
+      return info_command(info_o.case_path, info_o.overrides);
     } else if (*contact) {
-      return contact_command(contact_case, pair, setup, dt, no_clip, model, contact_engine, contact_lammps);
+      const ContactCli& o = contact_o;
+      return contact_command(o.case_path, o.pair, o.setup, o.dt, o.no_clip, o.model, o.engine, o.lammps);
     }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "dem: error: %s\n", e.what());

@@ -196,106 +196,116 @@ void put(Field& f, std::size_t b, const Mat& m) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) f.data[9 * b + 3 * i + j] = m(i, j);
 }
-}  // namespace
+// The derived fields of one run (docs/homogenisation.md), each declared once with its unit and
+// meaning and filled with NaN where a bin gives none.
+struct DerivedFields {
+  Field *count, *rho, *phi, *vel, *Lf, *Df, *Ddev, *Dvol, *div, *sk, *sc, *sig, *pf, *tau, *gd;
+  Field *If, *mu, *kc, *cr, *th, *thd, *xid, *dd, *ddd, *r1, *r2, *r1d, *r2d, *flags, *valid;
+};
 
-FieldSet derive(const PrimaryFields& p, const Bins& bins, const DrumGeometry& g, const HomogeniserOptions& o) {
-  const std::size_t nb = bins.size();
-  FieldSet fs;
-  const auto make = [&](const std::string& name, int comps, const std::string& unit, const std::string& what) -> Field& {
+DerivedFields declare_fields(FieldSet& fs, std::size_t nb) {
+  const auto make = [&](const std::string& name, int comps, const std::string& unit, const std::string& what) {
     Field& f = fs[name];
     f.data.assign(nb * static_cast<std::size_t>(comps), nan);
     f.components = comps;
     f.unit = unit;
     f.description = what;
-    return f;
+    return &f;
   };
-  Field& count = make("count", 1, "1", "mean number of bead centres in the bin per snapshot");
-  Field& rho = make("rho", 1, "kg/m^3", "density, sum of m G");
-  Field& phi = make("phi", 1, "1", "packing fraction rho / rho_p");
-  Field& vel = make("v", 3, "m/s", "velocity, momentum / density");
-  Field& Lf = make("L", 9, "1/s", "velocity gradient L_ij = dv_i/dx_j by regression (row-major)");
-  Field& Df = make("D", 9, "1/s", "strain rate (L + L^T)/2");
-  Field& Ddev = make("D_dev", 9, "1/s", "deviatoric strain rate D - tr(D)/3 I");
-  Field& Dvol = make("D_vol", 9, "1/s", "volumetric strain rate tr(D)/3 I");
-  Field& div = make("div_v", 1, "1/s", "velocity divergence tr(L)");
-  Field& sk = make("sigma_k", 9, "Pa", "kinetic stress (tension positive)");
-  Field& sc = make("sigma_c", 9, "Pa", "contact stress (tension positive)");
-  Field& sig = make("sigma", 9, "Pa", "total stress sigma_k + sigma_c");
-  Field& pf = make("p", 1, "Pa", "pressure -tr(sigma)/3 (positive in compression)");
-  Field& tau = make("tau", 9, "Pa", "deviatoric stress sigma + p I");
-  Field& gd = make("gamma_dot", 1, "1/s", "shear rate sqrt(2)|D|");
-  Field& If = make("I", 1, "1", "inertial number sqrt(2)|D| d sqrt(rho_p / p)");
-  Field& mu = make("mu", 1, "1", "friction |tau|_J / p, |tau|_J = sqrt(tau_ij tau_ij / 2)");
-  Field& kc = make("kinetic_contact_ratio", 1, "1", "|sigma_k| / |sigma_c|");
-  Field& cr = make("compressibility_ratio", 1, "1", "|D_vol| / |D_dev|");
-  Field& th = make("theta", 1, "deg", "smallest angle between in-plane principal directions of tau and D");
-  Field& thd = make("theta_dev", 1, "deg", "as theta, with D_dev");
-  Field& xid = make("xi_delta", 1, "1", "|xi1 - xi2| / (|xi1| + |xi2|), in-plane principal values of tau");
-  Field& dd = make("delta_delta", 1, "1", "|delta1 - delta2| / (|delta1| + |delta2|), of D");
-  Field& ddd = make("delta_dev_delta", 1, "1", "as delta_delta, of D_dev");
-  Field& r1 = make("xi1_delta1", 1, "Pa s", "collinearity: largest in-plane principal values, tau over D");
-  Field& r2 = make("xi2_delta2", 1, "Pa s", "collinearity: smallest in-plane principal values, tau over D");
-  Field& r1d = make("xi1_delta1_dev", 1, "Pa s", "as xi1_delta1, with D_dev");
-  Field& r2d = make("xi2_delta2_dev", 1, "Pa s", "as xi2_delta2, with D_dev");
-  Field& flags = make("flags", 1, "1", "bitmask: 1 few beads, 2 edge of the bed or drum, 4 no positive pressure, "
-                                       "8 principal directions undefined");
-  Field& valid = make("valid", 1, "1", "1 where flags has none of 1, 2, 4: use in fits and statistics");
+  DerivedFields f;
+  f.count = make("count", 1, "1", "mean number of bead centres in the bin per snapshot");
+  f.rho = make("rho", 1, "kg/m^3", "density, sum of m G");
+  f.phi = make("phi", 1, "1", "packing fraction rho / rho_p");
+  f.vel = make("v", 3, "m/s", "velocity, momentum / density");
+  f.Lf = make("L", 9, "1/s", "velocity gradient L_ij = dv_i/dx_j by regression (row-major)");
+  f.Df = make("D", 9, "1/s", "strain rate (L + L^T)/2");
+  f.Ddev = make("D_dev", 9, "1/s", "deviatoric strain rate D - tr(D)/3 I");
+  f.Dvol = make("D_vol", 9, "1/s", "volumetric strain rate tr(D)/3 I");
+  f.div = make("div_v", 1, "1/s", "velocity divergence tr(L)");
+  f.sk = make("sigma_k", 9, "Pa", "kinetic stress (tension positive)");
+  f.sc = make("sigma_c", 9, "Pa", "contact stress (tension positive)");
+  f.sig = make("sigma", 9, "Pa", "total stress sigma_k + sigma_c");
+  f.pf = make("p", 1, "Pa", "pressure -tr(sigma)/3 (positive in compression)");
+  f.tau = make("tau", 9, "Pa", "deviatoric stress sigma + p I");
+  f.gd = make("gamma_dot", 1, "1/s", "shear rate sqrt(2)|D|");
+  f.If = make("I", 1, "1", "inertial number sqrt(2)|D| d sqrt(rho_p / p)");
+  f.mu = make("mu", 1, "1", "friction |tau|_J / p, |tau|_J = sqrt(tau_ij tau_ij / 2)");
+  f.kc = make("kinetic_contact_ratio", 1, "1", "|sigma_k| / |sigma_c|");
+  f.cr = make("compressibility_ratio", 1, "1", "|D_vol| / |D_dev|");
+  f.th = make("theta", 1, "deg", "smallest angle between in-plane principal directions of tau and D");
+  f.thd = make("theta_dev", 1, "deg", "as theta, with D_dev");
+  f.xid = make("xi_delta", 1, "1", "|xi1 - xi2| / (|xi1| + |xi2|), in-plane principal values of tau");
+  f.dd = make("delta_delta", 1, "1", "|delta1 - delta2| / (|delta1| + |delta2|), of D");
+  f.ddd = make("delta_dev_delta", 1, "1", "as delta_delta, of D_dev");
+  f.r1 = make("xi1_delta1", 1, "Pa s", "collinearity: largest in-plane principal values, tau over D");
+  f.r2 = make("xi2_delta2", 1, "Pa s", "collinearity: smallest in-plane principal values, tau over D");
+  f.r1d = make("xi1_delta1_dev", 1, "Pa s", "as xi1_delta1, with D_dev");
+  f.r2d = make("xi2_delta2_dev", 1, "Pa s", "as xi2_delta2, with D_dev");
+  f.flags = make("flags", 1, "1", "bitmask: 1 few beads, 2 edge of the bed or drum, 4 no positive pressure, "
+                                 "8 principal directions undefined");
+  f.valid = make("valid", 1, "1", "1 where flags has none of 1, 2, 4: use in fits and statistics");
+  return f;
+}
 
+// Bin b's derived fields from its primary ones (SPEC §3) and its flags but the edge.
+void derive_bin(const PrimaryFields& p, std::size_t b, const DerivedFields& f, const DrumGeometry& g,
+                const HomogeniserOptions& o) {
   const double d = g.bead_diameter, rp = g.bead_density;
-  for (std::size_t b = 0; b < nb; ++b) {
-    count.data[b] = p.count[b];
-    rho.data[b] = p.rho[b];
-    phi.data[b] = p.rho[b] / rp;
-    for (int a = 0; a < 3; ++a) vel.data[3 * b + a] = p.v[3 * b + a];
-    const Mat L = tensor(p.L, b), Sk = tensor(p.sigma_k, b), Sc = tensor(p.sigma_c, b);
-    const Mat D = 0.5 * (L + L.transpose());
-    const Mat Dv = D.trace() / 3.0 * Mat::Identity();
-    const Mat Dd = D - Dv;
-    const Mat S = Sk + Sc;
-    const double pressure = -S.trace() / 3.0;
-    const Mat T = S + pressure * Mat::Identity();
-    put(Lf, b, L);
-    put(Df, b, D);
-    put(Ddev, b, Dd);
-    put(Dvol, b, Dv);
-    put(sk, b, Sk);
-    put(sc, b, Sc);
-    put(sig, b, S);
-    put(tau, b, T);
-    div.data[b] = L.trace();
-    pf.data[b] = pressure;
-    const double shear = std::sqrt(2.0) * D.norm();
-    gd.data[b] = shear;
-    if (pressure > 0) {
-      If.data[b] = shear * d * std::sqrt(rp / pressure);
-      mu.data[b] = std::sqrt(0.5 * T.squaredNorm()) / pressure;
-    }
-    kc.data[b] = Sk.norm() / Sc.norm();
-    cr.data[b] = Dv.norm() / Dd.norm();
-    int flag = 0;
-    if (!(p.count[b] >= o.min_beads)) flag |= FewBeads;
-    if (!(pressure > 0)) flag |= NoPressure;
-    if (L.allFinite() && T.allFinite()) {
-      const Coaxiality c = coaxiality(T, D), cd = coaxiality(T, Dd);
-      th.data[b] = c.theta_deg;
-      thd.data[b] = cd.theta_deg;
-      xid.data[b] = c.xi_delta;
-      dd.data[b] = c.delta_delta;
-      ddd.data[b] = cd.delta_delta;
-      r1.data[b] = c.ratio1;
-      r2.data[b] = c.ratio2;
-      r1d.data[b] = cd.ratio1;
-      r2d.data[b] = cd.ratio2;
-      if (!c.defined) flag |= UndefinedDirections;
-    } else {
-      flag |= UndefinedDirections;
-    }
-    flags.data[b] = flag;
+  f.count->data[b] = p.count[b];
+  f.rho->data[b] = p.rho[b];
+  f.phi->data[b] = p.rho[b] / rp;
+  for (int a = 0; a < 3; ++a) f.vel->data[3 * b + a] = p.v[3 * b + a];
+  const Mat L = tensor(p.L, b), Sk = tensor(p.sigma_k, b), Sc = tensor(p.sigma_c, b);
+  const Mat D = 0.5 * (L + L.transpose());
+  const Mat Dv = D.trace() / 3.0 * Mat::Identity();
+  const Mat Dd = D - Dv;
+  const Mat S = Sk + Sc;
+  const double pressure = -S.trace() / 3.0;
+  const Mat T = S + pressure * Mat::Identity();
+  put(*f.Lf, b, L);
+  put(*f.Df, b, D);
+  put(*f.Ddev, b, Dd);
+  put(*f.Dvol, b, Dv);
+  put(*f.sk, b, Sk);
+  put(*f.sc, b, Sc);
+  put(*f.sig, b, S);
+  put(*f.tau, b, T);
+  f.div->data[b] = L.trace();
+  f.pf->data[b] = pressure;
+  const double shear = std::sqrt(2.0) * D.norm();
+  f.gd->data[b] = shear;
+  if (pressure > 0) {
+    f.If->data[b] = shear * d * std::sqrt(rp / pressure);
+    f.mu->data[b] = std::sqrt(0.5 * T.squaredNorm()) / pressure;
   }
-  // Edge of the bed or of the drum: a bin reaching outside the drum, or next to a bin with too
-  // few beads (the free surface), gives spurious gradients.
+  f.kc->data[b] = Sk.norm() / Sc.norm();
+  f.cr->data[b] = Dv.norm() / Dd.norm();
+  int flag = 0;
+  if (!(p.count[b] >= o.min_beads)) flag |= FewBeads;
+  if (!(pressure > 0)) flag |= NoPressure;
+  if (L.allFinite() && T.allFinite()) {
+    const Coaxiality c = coaxiality(T, D), cd = coaxiality(T, Dd);
+    f.th->data[b] = c.theta_deg;
+    f.thd->data[b] = cd.theta_deg;
+    f.xid->data[b] = c.xi_delta;
+    f.dd->data[b] = c.delta_delta;
+    f.ddd->data[b] = cd.delta_delta;
+    f.r1->data[b] = c.ratio1;
+    f.r2->data[b] = c.ratio2;
+    f.r1d->data[b] = cd.ratio1;
+    f.r2d->data[b] = cd.ratio2;
+    if (!c.defined) flag |= UndefinedDirections;
+  } else {
+    flag |= UndefinedDirections;
+  }
+  f.flags->data[b] = flag;
+}
+
+// Edge of the bed or of the drum: a bin reaching outside the drum, or next to a bin with too
+// few beads (the free surface), gives spurious gradients.
+void flag_edges(const Bins& bins, double R, Field& flags) {
   const std::size_t n = bins.nx();
-  const double R = g.drum_radius, w = bins.width();
+  const double w = bins.width();
   for (std::size_t iy = 0; iy < n; ++iy)
     for (std::size_t ix = 0; ix < n; ++ix) {
       const std::size_t b = bins.index(ix, iy);
@@ -310,8 +320,18 @@ FieldSet derive(const PrimaryFields& p, const Bins& bins, const DrumGeometry& g,
       }
       if (edge) flags.data[b] = static_cast<int>(flags.data[b]) | Edge;
     }
+}
+
+}  // namespace
+
+FieldSet derive(const PrimaryFields& p, const Bins& bins, const DrumGeometry& g, const HomogeniserOptions& o) {
+  const std::size_t nb = bins.size();
+  FieldSet fs;
+  const DerivedFields f = declare_fields(fs, nb);
+  for (std::size_t b = 0; b < nb; ++b) derive_bin(p, b, f, g, o);
+  flag_edges(bins, g.drum_radius, *f.flags);
   for (std::size_t b = 0; b < nb; ++b)
-    valid.data[b] = (static_cast<int>(flags.data[b]) & (FewBeads | Edge | NoPressure)) ? 0.0 : 1.0;
+    f.valid->data[b] = (static_cast<int>(f.flags->data[b]) & (FewBeads | Edge | NoPressure)) ? 0.0 : 1.0;
   return fs;
 }
 
