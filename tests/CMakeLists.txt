@@ -89,6 +89,9 @@ if(RHEODRUM_OPENFOAM_TESTS)
   # A diverging drum stopped at once with its diagnosis (serial, 2 ranks), a killed rank stops the run.
   add_test(NAME continuum.runaway COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/runaway)
   set_tests_properties(continuum.runaway PROPERTIES TIMEOUT 300)
+  # A full disk while a drum writes: the cut-short write set aside, the full disk said (serial, 2 ranks).
+  add_test(NAME continuum.disk-full COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/disk-full)
+  set_tests_properties(continuum.disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
   add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
   set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)
