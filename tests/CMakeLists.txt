@@ -93,10 +93,10 @@ if(RHEODRUM_OPENFOAM_TESTS)
   add_test(NAME continuum.disk-full COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/disk-full)
   set_tests_properties(continuum.disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   # compare on a tiny OpenFOAM drum: read serial and decomposed, sampled, reported, refusals.
-  add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/compare/tests/foam-drum $<TARGET_FILE:compare>)
+  add_test(NAME compare.foam-drum COMMAND ${PROJECT_SOURCE_DIR}/tests/compare/foam-drum $<TARGET_FILE:compare>)
   set_tests_properties(compare.foam-drum PROPERTIES TIMEOUT 600)
   # The stability studies in miniature: refinement driver (2 levels x 2 regularisations), a map.
-  add_test(NAME continuum.studies-miniature COMMAND ${PROJECT_SOURCE_DIR}/continuum/studies/tests/miniature $<TARGET_FILE:stability>)
+  add_test(NAME continuum.studies-miniature COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/studies-miniature $<TARGET_FILE:stability>)
   set_tests_properties(continuum.studies-miniature PROPERTIES TIMEOUT 600)
   # ./Allrun end to end (reduced protocol): interrupted, resumed, up to date, outputs valid.
   # Alone: it builds in build/ and runs the DEM on both cores.

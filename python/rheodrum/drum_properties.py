@@ -9,8 +9,8 @@ coefficient names, read from the header: the one definition the solver and compa
 import difflib
 import os
 import re
+from rheodrum import ROOT
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 LAWS_HEADER = os.path.join(ROOT, "continuum/muI/MuILaws.hpp")
 
 

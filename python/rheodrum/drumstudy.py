@@ -8,8 +8,8 @@ import time
 
 from rheodrum.compare_codes import REGIONS, masks
 from rheodrum.foam_case import entry, set_entry
+from rheodrum import ROOT
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 
 
 def prepare(case, work, law, level, coefficients, sets):

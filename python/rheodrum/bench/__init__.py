@@ -1,0 +1,1 @@
+"""The benchmarks' drivers; run by bench/* (measurements: bench/README.md)."""

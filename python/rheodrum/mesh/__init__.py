@@ -1,0 +1,1 @@
+"""The drum's mesh and derived numbers; run by continuum/mesh/*."""

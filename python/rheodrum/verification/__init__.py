@@ -1,0 +1,1 @@
+"""The continuum verification cases' checks; run by continuum/verification/*/."""
