@@ -117,25 +117,25 @@ void NeighbourList::build(const VecArray& p) { build_pairs(p, nullptr); }
 
 void NeighbourList::build(const VecArray& p, const std::vector<std::uint32_t>& order) { build_pairs(p, &order); }
 
-void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32_t>* order) {
-  const std::size_t n = p.size();
-  const double rc = cutoff_ + skin_;
-  const double rc2 = rc * rc;
-  bin_renumbered(p, order);
-  const std::int64_t nx = nx_, ny = ny_, nz = nz_;
+// The cells around particle i as the search visits them, calling f(j, listed) for every particle
+// j there, with listed = j > i and within the cutoff (a value, not a branch: which candidates
+// pass is unpredictable, and a mispredicted branch per candidate was most of the search). The
+// three cells of a row along z are consecutive in the cell order (but where the row wraps round
+// the periodic length), so their members are one range: 9 rows per particle instead of 27 cells
+// (cells hold about 1.5 beads, so the per-cell bookkeeping was most of the search before), 5 in
+// cell order.
+struct NeighbourList::CandidateSearch {
+  const VecArray& p;
+  const NeighbourList& list;
+  double rc2;
   // Stored in cell order (order_by_cells), a particle's partners of higher index lie in its own
   // row of cells along z or in the rows after it: half of the 9 rows are searched.
-  const bool half = std::is_sorted(cell_of_.begin(), cell_of_.end());
+  bool half;
 
-  // Visit the cells around particle i, calling f(j, listed) for every particle j there, with
-  // listed = j > i and within the cutoff (a value, not a branch: which candidates pass is
-  // unpredictable, and a mispredicted branch per candidate was most of the search). The three
-  // cells of a row along z are consecutive in the cell order (but where the row wraps round
-  // the periodic length), so their members are one range: 9 rows per particle instead of 27
-  // cells (cells hold about 1.5 beads, so the per-cell bookkeeping was most of the search
-  // before), 5 in cell order.
-  const auto for_candidates = [&](std::size_t i, auto&& f) {
-    const std::int64_t c = cell_of_[i];
+  template <class F>
+  void operator()(std::size_t i, F&& f) const {
+    const std::int64_t nx = list.nx_, ny = list.ny_, nz = list.nz_;
+    const std::int64_t c = list.cell_of_[i];
     const std::int64_t iz = c % nz, iy = (c / nz) % ny, ix = c / (nz * ny);
     // The row's cells iz-1 .. iz+1 as one or two ranges of consecutive cells.
     std::int64_t z0[2] = {iz - 1, 0}, z1[2] = {iz + 1, -1};
@@ -150,84 +150,93 @@ void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32
         if (jy < 0 || jy >= ny || (half && dx == 0 && dy < 0)) continue;
         const std::size_t row = static_cast<std::size_t>((jx * ny + jy) * nz);
         for (int r = 0; r < 2; ++r)
-          for (std::uint32_t m = cell_start_[row + z0[r]]; m < cell_start_[row + z1[r] + 1]; ++m) {
-            const std::uint32_t j = cell_members_[m];
+          for (std::uint32_t m = list.cell_start_[row + z0[r]]; m < list.cell_start_[row + z1[r] + 1]; ++m) {
+            const std::uint32_t j = list.cell_members_[m];
             const double ddx = xi - p.x[j], ddy = yi - p.y[j];
-            const double ddz = min_image_z(zi - p.z[j]);
+            const double ddz = list.min_image_z(zi - p.z[j]);
             f(j, (j > i) & (ddx * ddx + ddy * ddy + ddz * ddz < rc2));
           }
       }
     }
-  };
+  }
+};
 
-  // One search pass into fixed-size slots per particle (a sphere has few neighbours within
-  // 1 + skin diameters), a second only for particles that overflow; parallel over i and
-  // independent of the thread count.
-  constexpr std::uint32_t slots = 24;  // and one more, written by candidates once the slots are full
-  candidates_.resize(n * (slots + 1));
+void NeighbourList::build_pairs(const VecArray& p, const std::vector<std::uint32_t>* order) {
+  const std::size_t n = p.size();
+  const double rc = cutoff_ + skin_;
+  bin_renumbered(p, order);
+  const CandidateSearch search{p, *this, rc * rc, std::is_sorted(cell_of_.begin(), cell_of_.end())};
   // The new list is made in the spare arrays (the old one is read for the springs), then the
   // two are swapped: no allocation per build.
+  count_partners(search, n);
+  auto& start = spare_start_;
+  spare_j_.resize(start[n]);
+  spare_i_.resize(start[n]);
+  spare_springs_.resize(start[n]);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t i = 0; i < n; ++i) list_partners(search, i, order);
+  start_.swap(start);
+  pair_j_.swap(spare_j_);
+  pair_i_.swap(spare_i_);
+  springs_.swap(spare_springs_);
+  ref_ = p;
+  ++rebuilds_;
+  ++generation_;
+  build_chunks();
+}
+
+// One search pass into fixed-size slots per particle (a sphere has few neighbours within 1 + skin
+// diameters), a second (list_partners) only for particles that overflow; parallel over i and
+// independent of the thread count. The new list's row starts in spare_start_.
+void NeighbourList::count_partners(const CandidateSearch& search, std::size_t n) {
+  candidates_.resize(n * (candidate_slots + 1));
   auto& start = spare_start_;
   start.assign(n + 1, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t count = 0;
-    std::uint32_t* slot = candidates_.data() + i * (slots + 1);
-    for_candidates(i, [&](std::uint32_t j, bool listed) {
-      slot[std::min(count, slots)] = j;  // a candidate not listed is overwritten by the next
-      count += listed;                    // (beyond the slots: the second pass lists them)
+    std::uint32_t* slot = candidates_.data() + i * (candidate_slots + 1);
+    search(i, [&](std::uint32_t j, bool listed) {
+      slot[std::min(count, candidate_slots)] = j;  // a candidate not listed is overwritten by the next
+      count += listed;                              // (beyond the slots: the second pass lists them)
     });
     start[i + 1] = count;
   }
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+}
+
+// Particle i's row of the new list, sorted, with each pair's contact history carried over from
+// the previous list (when there was one: new particle i was particle (*order)[i] of it).
+void NeighbourList::list_partners(const CandidateSearch& search, std::size_t i, const std::vector<std::uint32_t>* order) {
+  const auto& start = spare_start_;
   auto& partner = spare_j_;
-  auto& first = spare_i_;
-  auto& springs = spare_springs_;
-  partner.resize(start[n]);
-  first.resize(start[n]);
-  springs.resize(start[n]);
-  // New particle i was particle old_of(i) of the previous list (when there was one).
-  const bool carry = start_.size() == n + 1;
-  const auto old_of = [order](std::uint32_t i) { return order ? (*order)[i] : i; };
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t count = start[i + 1] - start[i];
-    if (count <= slots) {
-      std::copy_n(candidates_.data() + i * (slots + 1), count, partner.begin() + start[i]);
-    } else {
-      std::uint32_t k = start[i];
-      for_candidates(i, [&](std::uint32_t j, bool listed) {
-        if (listed) partner[k++] = j;
-      });
-    }
-    std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
-    std::fill(first.begin() + start[i], first.begin() + start[i + 1], static_cast<std::uint32_t>(i));
-    // Carry the contact history over from the previous list (each new spring written once): a
-    // pair's spring is its first member's view, so it turns round where renumbering made the
-    // members change places. New pairs start at zero.
-    for (std::uint32_t m = start[i]; m < start[i + 1]; ++m) {
-      Vec3 spring{};
-      if (carry) {
-        const std::uint32_t a = old_of(static_cast<std::uint32_t>(i)), b = old_of(partner[m]);
-        const std::uint32_t f = std::min(a, b), g = std::max(a, b);
-        const auto begin = pair_j_.begin() + start_[f], end = pair_j_.begin() + start_[f + 1];
-        const auto o = std::lower_bound(begin, end, g);
-        if (o != end && *o == g) {
-          const Vec3 s = springs_[static_cast<std::size_t>(o - pair_j_.begin())];
-          spring = a < b ? s : -s;
-        }
-      }
-      springs[m] = spring;
-    }
+  const std::uint32_t count = start[i + 1] - start[i];
+  if (count <= candidate_slots) {
+    std::copy_n(candidates_.data() + i * (candidate_slots + 1), count, partner.begin() + start[i]);
+  } else {
+    std::uint32_t k = start[i];
+    search(i, [&](std::uint32_t j, bool listed) {
+      if (listed) partner[k++] = j;
+    });
   }
-  start_.swap(start);
-  pair_j_.swap(partner);
-  pair_i_.swap(first);
-  springs_.swap(springs);
-  ref_ = p;
-  ++rebuilds_;
-  ++generation_;
-  build_chunks();
+  std::sort(partner.begin() + start[i], partner.begin() + start[i + 1]);
+  std::fill(spare_i_.begin() + start[i], spare_i_.begin() + start[i + 1], static_cast<std::uint32_t>(i));
+  const bool carry = start_.size() == start.size();
+  const auto old_of = [order](std::uint32_t k) { return order ? (*order)[k] : k; };
+  for (std::uint32_t m = start[i]; m < start[i + 1]; ++m)
+    spare_springs_[m] = carry ? carried_spring(old_of(static_cast<std::uint32_t>(i)), old_of(partner[m])) : Vec3{};
+}
+
+// The spring of the previous list's pair (a, b) as a's view, zero for a new pair (each new spring
+// written once): a pair's spring is its first member's view, so it turns round where renumbering
+// made the members change places.
+Vec3 NeighbourList::carried_spring(std::uint32_t a, std::uint32_t b) const {
+  const std::uint32_t f = std::min(a, b), g = std::max(a, b);
+  const auto begin = pair_j_.begin() + start_[f], end = pair_j_.begin() + start_[f + 1];
+  const auto o = std::lower_bound(begin, end, g);
+  if (o == end || *o != g) return {};
+  const Vec3 s = springs_[static_cast<std::size_t>(o - pair_j_.begin())];
+  return a < b ? s : -s;
 }
 
 void NeighbourList::restore(VecArray reference, std::vector<std::uint32_t> start,

@@ -69,8 +69,15 @@ class NeighbourList {
 
  private:
   void build_chunks();
+  struct CandidateSearch;
   // order: null, or the renumbering (new particle k is old particle (*order)[k]).
   void build_pairs(const VecArray& position, const std::vector<std::uint32_t>* order);
+  void count_partners(const CandidateSearch& search, std::size_t n);
+  void list_partners(const CandidateSearch& search, std::size_t i, const std::vector<std::uint32_t>* order);
+  Vec3 carried_spring(std::uint32_t a, std::uint32_t b) const;
+  // Partners a particle's first search pass keeps (and one more slot, written by candidates once
+  // they are full).
+  static constexpr std::uint32_t candidate_slots = 24;
   void bin(const VecArray& position);  // the cells of the search
   void bin_renumbered(const VecArray& position, const std::vector<std::uint32_t>* order);
   static std::array<double, 4> bounding_box(const VecArray& position);  // x and y: min, max
