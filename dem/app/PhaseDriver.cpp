@@ -1,7 +1,5 @@
 #include "PhaseDriver.hpp"
 
-#include "Run.hpp"
-
 namespace rheodrum {
 
 RunPlan plan_run(const CaseConfig& c, bool chained) {

@@ -4,6 +4,7 @@
 // the spin-up's minimum and its limit — then sample. The driver holds the steadiness judge, takes
 // the bed's measures, decides where the spin-up ends, gives each snapshot the verdict at its
 // step and writes the log's lines about all of these; an engine steps, measures and stores.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>

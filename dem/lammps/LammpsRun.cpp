@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "Checkpoint.hpp"
 #include "FileCommit.hpp"
@@ -216,7 +217,8 @@ namespace {
 // each restart file (the phases' driver told what the bed does), the run's state committed there.
 class LammpsRun {
  public:
-  LammpsRun(const CaseConfig& c, const RunOptions& o, const LammpsOptions& lo);
+  // `command`: how LAMMPS is started (lammps_command).
+  LammpsRun(const CaseConfig& c, const RunOptions& o, std::string command);
   RunResult run();
 
  private:
@@ -259,10 +261,10 @@ class LammpsRun {
   bool measured_ = false, first_run_ = true;
 };
 
-LammpsRun::LammpsRun(const CaseConfig& c, const RunOptions& o, const LammpsOptions& lo)
+LammpsRun::LammpsRun(const CaseConfig& c, const RunOptions& o, std::string command)
     : c_(c),
       o_(o),
-      command_(lammps_command(lo)),
+      command_(std::move(command)),
       lammps_dir_(o.out_dir + "/lammps"),
       dumps_(lammps_dir_ + "/dumps"),
       sp_(c.system_parameters()),
@@ -509,9 +511,9 @@ RunResult run_case_lammps(const CaseConfig& c, const RunOptions& o, const Lammps
   if (c.homogenise_in_situ)
     throw ConfigError("homogenise.in_situ = true: the LAMMPS engine writes snapshots only; homogenise them with "
                       "`dem homogenise` (set homogenise.in_situ = false)");
-  lammps_command(lo);  // before anything is written: a missing LAMMPS says so first
+  std::string command = lammps_command(lo);  // before anything is written: a missing LAMMPS says so first
   if (!open_run_directory(o, lammps_state_file)) return {true, 0, 0};
-  LammpsRun run(c, o, lo);
+  LammpsRun run(c, o, std::move(command));
   return run.run();
 }
 

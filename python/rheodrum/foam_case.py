@@ -30,8 +30,12 @@ def written_times(case):
 
 
 def time_dirs(case, field="U"):
-    """(time, name) of the case's time directories that hold `field` whole, in time order."""
-    return [(t, name) for t, name in written_times(case) if finished(os.path.join(case, name, field))]
+    """(time, name) of the case's time directories that hold `field`, in time order: the first
+    (where the run started, often our own files) if it has the file at all, the solver's writes
+    only where the file is whole (see unfinished_writes)."""
+    times = written_times(case)
+    return [(t, name) for k, (t, name) in enumerate(times)
+            if (os.path.isfile if k == 0 else finished)(os.path.join(case, name, field))]
 
 
 def finished(path):
