@@ -13,10 +13,15 @@ RunPlan plan_run(const CaseConfig& c, bool chained) {
   return r;
 }
 
+namespace {
+
+// A snapshot's attributes of the run's verdict when it was taken (docs/dem-output.md).
 std::vector<std::pair<std::string, double>> verdict_attributes(const SteadinessVerdict& v) {
   return {{"steady", v.judged ? (v.steady ? 1.0 : 0.0) : -1.0}, {"kinetic_drift", v.kinetic_drift},
           {"centre_drift", v.centre_drift}, {"angle_drift_deg", v.angle_drift_deg}, {"bed_angle_deg", v.angle_deg}};
 }
+
+}  // namespace
 
 PhaseDriver::PhaseDriver(const CaseConfig& c, bool chained, std::FILE* log)
     : c_(c), log_(log), plan_(plan_run(c, chained)), phases_(plan_.phases), sampling_decided_(plan_.sampling_decided) {

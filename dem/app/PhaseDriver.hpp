@@ -38,9 +38,6 @@ struct RunPlan {
 };
 RunPlan plan_run(const CaseConfig& c, bool chained);
 
-// A snapshot's attributes of the run's verdict when it was taken (docs/dem-output.md).
-std::vector<std::pair<std::string, double>> verdict_attributes(const SteadinessVerdict& v);
-
 class PhaseDriver {
  public:
   // `log`: the run's log; `chained`: the run starts from another run's final state (no settling).
@@ -51,7 +48,6 @@ class PhaseDriver {
   bool sampling_decided() const { return sampling_decided_; }
   bool judging() const { return judge_ != nullptr; }  // a turning drum's steadiness is judged
   std::int64_t judge_every() const { return judge_every_; }
-  const SteadinessVerdict& verdict() const { return judge_->verdict(); }
   std::int64_t steady_snapshots() const { return steady_snapshots_; }
 
   // The bed is measured after `step`: every judge_every() steps once the drum turns.

@@ -12,7 +12,8 @@ import sys
 
 import tomllib
 
-from rheodrum.drum_properties import ROOT, problems
+from rheodrum import ROOT
+from rheodrum.drum_properties import problems
 from rheodrum.foam_case import entries
 
 REQUIRED = ("cellsPerBead", "revolutions", "writesPerRevolution")
