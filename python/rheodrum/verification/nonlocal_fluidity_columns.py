@@ -17,6 +17,7 @@ import numpy as np
 from rheodrum import ROOT
 from rheodrum.coefficients import coefficient_blocks
 from rheodrum.foam_ascii import internal_field
+from rheodrum.foam_case import written_times
 
 LITERATURE = os.path.join(ROOT, "cases/common/continuum/constant/muILiterature")
 D, RHO_S, PHI, G = 0.003, 2500.0, 0.6, 9.81
@@ -145,14 +146,15 @@ def run(case, *commands):
                 raise SystemExit(f"run-columns: {' '.join(command)} failed in {case} (log above)")
 
 
-def written_times(case):
-    return sorted((t for t in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", t) and float(t) > 0), key=float)
+def solver_times(case):
+    """The names of the solver's writes (t > 0), in time order."""
+    return [name for t, name in written_times(case) if t > 0]
 
 
 def solve(case):
     run(case, ["foamRun"])
     run(case, ["postProcess", "-func", "writeCellCentres", "-latestTime"])
-    last, before = written_times(case)[-1], written_times(case)[-2]
+    before, last = solver_times(case)[-2:]
     C = internal_field(f"{case}/{last}/C", True)
     column = C[:, 0] < C[:, 0].mean()
     order = np.argsort(C[column, 1])
@@ -212,7 +214,7 @@ def bagnold(args):
         write(fs, re.sub(r"solvers\s*\{", 'solvers\n{\n    "fluidity.*" { solver PCG; preconditioner DIC; tolerance 1e-14; relTol 0; }',
                          open(fs).read(), count=1))
         run(case, ["blockMesh"], ["setFields"], ["topoSet"], ["foamRun"], ["postProcess", "-func", "writeCellCentres", "-latestTime"])
-        last = written_times(case)[-1]
+        last = solver_times(case)[-1]
         check = subprocess.run([os.path.join(case, "check-bagnold"), last], cwd=case, capture_output=True, text=True)
         print(f"(b) local limit, A = 1e-3, localLaw {local_law}: " + (check.stdout.splitlines()[0] if check.stdout else check.stderr))
         ok = ok and check.returncode == 0
