@@ -1,6 +1,6 @@
 # compare: the DEM drum against continuum drums on the same bins, and fits of the friction laws.
 add_library(rheodrum_compare STATIC src/LeastSquaresFit.cpp src/FrictionFits.cpp src/LawCoefficients.cpp
-            src/ContinuumCells.cpp src/BinSampling.cpp src/DemRun.cpp src/DrumMetrics.cpp src/ChangePoint.cpp
+            src/ContinuumCells.cpp src/BinSampling.cpp src/WallFilm.cpp src/DemRun.cpp src/DrumMetrics.cpp src/ChangePoint.cpp
             src/Comparison.cpp src/CompareOutput.cpp)
 target_include_directories(rheodrum_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/continuum/muI)
 target_link_libraries(rheodrum_compare PUBLIC rheodrum_data Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)

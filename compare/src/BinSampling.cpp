@@ -34,12 +34,18 @@ double shoelace(const std::vector<double>& p) {
   return 0.5 * a;
 }
 
+}  // namespace
+
 std::size_t vertex_count(const ContinuumCells& c, std::size_t cell) {
   std::size_t n = 0;
   while (n < c.width && !std::isnan(c.polygon[(cell * c.width + n) * 2])) ++n;
   return n;
 }
-}  // namespace
+
+double cell_volume(const ContinuumCells& c, std::size_t cell) {
+  const double* xy = &c.polygon[cell * c.width * 2];
+  return std::abs(shoelace(std::vector<double>(xy, xy + 2 * vertex_count(c, cell)))) * c.hz[cell];
+}
 
 double clipped_area(const double* xy, std::size_t n, double x0, double x1, double y0, double y1) {
   std::vector<double> p(xy, xy + 2 * n);
@@ -52,11 +58,7 @@ double clipped_area(const double* xy, std::size_t n, double x0, double x1, doubl
 
 double granular_volume(const ContinuumCells& c) {
   double v = 0;
-  for (std::size_t k = 0; k < c.n; ++k) {
-    const std::size_t m = vertex_count(c, k);
-    std::vector<double> p(&c.polygon[k * c.width * 2], &c.polygon[k * c.width * 2] + 2 * m);
-    v += c.alpha[k] * std::abs(shoelace(p)) * c.hz[k];
-  }
+  for (std::size_t k = 0; k < c.n; ++k) v += c.alpha[k] * cell_volume(c, k);
   return v;
 }
 

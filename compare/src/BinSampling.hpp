@@ -34,6 +34,10 @@ struct SampledContinuum {
 
 SampledContinuum sample_onto_bins(const ContinuumCells& c, const BinGrid& g);
 
+// A cell's vertices (its polygon is NaN-padded to c.width) and its volume (area × axial extent).
+std::size_t vertex_count(const ContinuumCells& c, std::size_t cell);
+double cell_volume(const ContinuumCells& c, std::size_t cell);
+
 // Σ over cells of α × cell volume (the volume the sampling must conserve).
 double granular_volume(const ContinuumCells& c);
 

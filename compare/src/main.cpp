@@ -16,6 +16,7 @@
 #include "FrictionFits.hpp"
 #include "Hdf5File.hpp"
 #include "FileCommit.hpp"
+#include "WallFilm.hpp"
 
 using namespace rheodrum;
 
@@ -88,15 +89,18 @@ int continuum_drum(const std::string& dir, int times, double bin_d, const std::s
   for (std::size_t k = 0; k < c.n; ++k)
     if (c.alpha[k] >= kBedOccupancy) fastest = std::max(fastest, std::hypot(c.alpha_U[3 * k], c.alpha_U[3 * k + 1]) / c.alpha[k]);
   const double vw = c.omega * c.drum_radius;
+  const WallFilm film = wall_film(c, m, kWallFilmDepth * c.particle_diameter);
   if (!fields_h5.empty()) {
     std::vector<char> bed(s.alpha.size());
     for (std::size_t b = 0; b < bed.size(); ++b) bed[b] = s.alpha[b] >= kBedOccupancy;
     write_drum_fields_h5(g, s, m, classify_regions(flow, m, bed, o.rigid_tol), c, fields_h5);
   }
   std::printf("%s (t = %g s): angle of repose %.1f deg, surface velocity %.4f m/s down-slope (%.2f x the wall speed), "
-              "flowing layer %.1f mm, equilibrium surface %.1f mm deep; fastest granular cell %.2f x the wall speed\n",
+              "flowing layer %.1f mm, equilibrium surface %.1f mm deep; fastest granular cell %.2f x the wall speed; "
+              "wall cells under the bed: granular fraction %.2f, speed %.2f x the wall's\n",
               dir.c_str(), c.times.back(), m.angle_deg, m.surface_velocity, m.surface_velocity / vw,
-              1e3 * m.layer_thickness, 1e3 * m.equilibrium_depth, fastest / vw);
+              1e3 * m.layer_thickness, 1e3 * m.equilibrium_depth, fastest / vw, film.granular_fraction,
+              film.speed_over_wall);
   if (!json.empty())
     write_text(json, "{\"case\": " + json_string(dir) + ", \"time_first\": " + json_number(c.times.front()) +
                          ", \"time_last\": " + json_number(c.times.back()) + ", \"cells\": " + std::to_string(c.n) +
@@ -104,7 +108,10 @@ int continuum_drum(const std::string& dir, int times, double bin_d, const std::s
                          json_number(m.angle_deg) + ", \"surface_velocity_m_s\": " + json_number(m.surface_velocity) +
                          ", \"flowing_layer_thickness_m\": " + json_number(m.layer_thickness) +
                          ", \"equilibrium_depth_m\": " + json_number(m.equilibrium_depth) +
-                         ", \"fastest_granular_over_wall\": " + json_number(fastest / vw) + "}\n");
+                         ", \"fastest_granular_over_wall\": " + json_number(fastest / vw) +
+                         ", \"wall_cells\": " + std::to_string(film.cells) + ", \"wall_granular_fraction\": " +
+                         json_number(film.granular_fraction) + ", \"wall_speed_over_wall\": " +
+                         json_number(film.speed_over_wall) + "}\n");
   return 0;
 }
 

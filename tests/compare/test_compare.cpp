@@ -1,6 +1,6 @@
 // compare dem.h5 CASE: the exact cell–bin overlap, the comparison on a synthetic drum (a
 // continuum made of the DEM's own fields gives zero error; an offset in one region is found
-// there only), the geometry refusal and the change-point estimate.
+// there only), the geometry refusal, the change-point estimate and the wall film's measure.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 #include "Comparison.hpp"
 #include "MeshUncertainty.hpp"
 #include "MuILaws.hpp"
+#include "WallFilm.hpp"
 
 using namespace rheodrum;
 
@@ -138,6 +139,45 @@ TEST(Compare, SamplingConservesGranularVolumeOnAPolarMesh) {
     if (s.granular_volume[b] > 0) {
       EXPECT_NEAR(s.U[3 * b], 1.0, 1e-12);
     }
+}
+
+TEST(Compare, WallFilmIsTheWallCellsUnderTheBedOnly) {
+  // A polar mesh of R = 0.09 m, the bed below y = -0.012 m turning with the drum. Its wall cells
+  // under the bed hold 60 % granular phase moving at 0.8 of the wall's speed; those within
+  // 15 mm of the surface (the contact lines) 10 %; the rest of the bed is whole. The measure
+  // must give 0.6 and 0.8: neither the contact lines, the air above nor the inner cells count.
+  ContinuumCells c;
+  c.width = 4, c.thickness = 0.003, c.omega = 2.3;
+  const double y0 = -0.012, min_depth = 0.015;
+  std::size_t expected = 0;
+  for (int r = 0; r < 12; ++r)
+    for (int s = 0; s < 40; ++s) {
+      const double r0 = 0.0075 * r, r1 = 0.0075 * (r + 1), a0 = 2 * M_PI * s / 40, a1 = 2 * M_PI * (s + 1) / 40;
+      const std::vector<double> q = {r0 * std::cos(a0), r0 * std::sin(a0), r1 * std::cos(a0), r1 * std::sin(a0),
+                                     r1 * std::cos(a1), r1 * std::sin(a1), r0 * std::cos(a1), r0 * std::sin(a1)};
+      c.polygon.insert(c.polygon.end(), q.begin(), q.end());
+      c.hz.push_back(c.thickness);
+      const double x = 0.25 * (q[0] + q[2] + q[4] + q[6]), y = 0.25 * (q[1] + q[3] + q[5] + q[7]), depth = y0 - y;
+      double a = depth > 0 ? 1.0 : 0.0, speed = 1.0;
+      if (r == 11 && depth >= min_depth) a = 0.6, speed = 0.8, ++expected;
+      else if (r == 11 && depth > 0) a = 0.1;
+      c.alpha.push_back(a);
+      c.alpha_U.insert(c.alpha_U.end(), {-a * speed * c.omega * y, a * speed * c.omega * x, 0});
+      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot,
+                      &c.alpha_velocity_variance})
+        f->push_back(a);
+      ++c.n;
+    }
+  DrumMetrics m;
+  m.slope = 0, m.intercept = y0;
+  const WallFilm f = wall_film(c, m, min_depth);
+  ASSERT_GT(expected, 5u);
+  EXPECT_EQ(f.cells, expected);
+  EXPECT_NEAR(f.granular_fraction, 0.6, 1e-12);
+  EXPECT_NEAR(f.speed_over_wall, 0.8, 1e-12);
+  m.intercept = -0.2;  // a surface below the drum: no wall cell under the bed
+  EXPECT_EQ(wall_film(c, m, min_depth).cells, 0u);
+  EXPECT_TRUE(std::isnan(wall_film(c, m, min_depth).granular_fraction));
 }
 
 TEST(Compare, TheDemsOwnFieldsGiveZeroError) {

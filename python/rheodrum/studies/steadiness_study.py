@@ -89,15 +89,16 @@ def main():
             m = bin_fields(j["dir"], a.times)
             j.update(angle_deg=m["angle_deg"], surface_velocity_over_wall=m["surface_velocity"] / m["wall_speed"],
                      layer_mm=1e3 * m["layer_thickness"])
-    rows = ["| law | cells/bead | cells | steps | steady at [s] | solver wall time [s] | last ΔKE [%] | last Δcentre [%] | angle [°] | u_surf/ΩR | layer [mm] | fastest/ΩR |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| law | cells/bead | cells | steps | steady at [s] | solver wall time [s] | last ΔKE [%] | last Δcentre [%] | angle [°] | u_surf/ΩR | layer [mm] | fastest/ΩR | wall cells: α | wall cells: u/u_wall |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     f = lambda v, s=".3g": "—" if v is None else format(v, s)  # noqa: E731
     for j in jobs:
         rows.append(f"| {j['law']} | {j['cells_per_bead']:g} | {f(j.get('cells'), 'd')} | {j.get('steps')} | "
                     f"{f(j.get('steady_at'), '.2f') if j.get('steady_at') else 'not steady by %s' % f(j.get('end_time'), '.2f')} | "
                     f"{f(j.get('solver_s'), '.0f')} | {f(j.get('last_energy_change_pct'))} | {f(j.get('last_centre_change_pct'))} | "
                     f"{f(j.get('angle_deg'), '.1f')} | {f(j.get('surface_velocity_over_wall'), '.3f')} | "
-                    f"{f(j.get('layer_mm'), '.1f')} | {f(j.get('fastest_over_wall'), '.2f')} |")
+                    f"{f(j.get('layer_mm'), '.1f')} | {f(j.get('fastest_over_wall'), '.2f')} | "
+                    f"{f(j.get('wall_granular_fraction'), '.2f')} | {f(j.get('wall_speed_over_wall'), '.3f')} |")
     conv = convergence(jobs, a.times)
     crow = ["| law | levels | rms Δu/ΩR: bed | flowing layer | well-posed | ill-posed, unregularised (bins) | regularised (bins) | "
             "observed order: bed | flowing | well-posed | ill-posed |", "|---|---|---|---|---|---|---|---|---|---|---|"]
