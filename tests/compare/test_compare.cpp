@@ -93,6 +93,31 @@ ContinuumCells continuum_from(const DemRun& d) {
     }
   return c;
 }
+
+// A disc of R = 0.09 m in 12 rings × 40 sectors, each cell an annular-sector quad through its
+// corners; cell(x, y, ring) gives its α and lab velocity (x, y: the corners' mean).
+template <class Cell>
+ContinuumCells polar_disc(Cell cell) {
+  ContinuumCells c;
+  c.width = 4, c.thickness = 0.003;
+  for (int r = 0; r < 12; ++r)
+    for (int s = 0; s < 40; ++s) {
+      const double r0 = 0.0075 * r, r1 = 0.0075 * (r + 1), a0 = 2 * M_PI * s / 40, a1 = 2 * M_PI * (s + 1) / 40;
+      const std::vector<double> q = {r0 * std::cos(a0), r0 * std::sin(a0), r1 * std::cos(a0), r1 * std::sin(a0),
+                                     r1 * std::cos(a1), r1 * std::sin(a1), r0 * std::cos(a1), r0 * std::sin(a1)};
+      c.polygon.insert(c.polygon.end(), q.begin(), q.end());
+      c.hz.push_back(c.thickness);
+      double u[2];
+      const double a = cell(0.25 * (q[0] + q[2] + q[4] + q[6]), 0.25 * (q[1] + q[3] + q[5] + q[7]), r, u);
+      c.alpha.push_back(a);
+      c.alpha_U.insert(c.alpha_U.end(), {a * u[0], a * u[1], 0});
+      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot,
+                      &c.alpha_velocity_variance})
+        f->push_back(a);
+      ++c.n;
+    }
+  return c;
+}
 }  // namespace
 
 TEST(Compare, ClippedAreaIsExact) {
@@ -106,27 +131,13 @@ TEST(Compare, ClippedAreaIsExact) {
 }
 
 TEST(Compare, SamplingConservesGranularVolumeOnAPolarMesh) {
-  // Annular-sector cells (quads through the sector corners) of a disc, with random α: the
-  // granular volume over the bins equals that over the cells.
-  ContinuumCells c;
-  c.width = 4, c.thickness = 0.003;
+  // A polar disc with random α: the granular volume over the bins equals that over the cells.
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (int r = 0; r < 12; ++r)
-    for (int s = 0; s < 40; ++s) {
-      const double r0 = 0.0075 * r, r1 = 0.0075 * (r + 1), a0 = 2 * M_PI * s / 40, a1 = 2 * M_PI * (s + 1) / 40;
-      const std::vector<double> q = {r0 * std::cos(a0), r0 * std::sin(a0), r1 * std::cos(a0), r1 * std::sin(a0),
-                                     r1 * std::cos(a1), r1 * std::sin(a1), r0 * std::cos(a1), r0 * std::sin(a1)};
-      c.polygon.insert(c.polygon.end(), q.begin(), q.end());
-      c.hz.push_back(c.thickness);
-      const double a = u(rng);
-      c.alpha.push_back(a);
-      c.alpha_U.insert(c.alpha_U.end(), {a, 0, 0});
-      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot,
-                      &c.alpha_velocity_variance})
-        f->push_back(a);
-      ++c.n;
-    }
+  std::uniform_real_distribution<double> uniform(0, 1);
+  const ContinuumCells c = polar_disc([&](double, double, int, double* u) {
+    u[0] = 1, u[1] = 0;
+    return uniform(rng);
+  });
   const BinGrid g = grid(25, 0.0075);
   const SampledContinuum s = sample_onto_bins(c, g);
   double bins = 0, total_area = 0;
@@ -142,32 +153,21 @@ TEST(Compare, SamplingConservesGranularVolumeOnAPolarMesh) {
 }
 
 TEST(Compare, WallFilmIsTheWallCellsUnderTheBedOnly) {
-  // A polar mesh of R = 0.09 m, the bed below y = -0.012 m turning with the drum. Its wall cells
-  // under the bed hold 60 % granular phase moving at 0.8 of the wall's speed; those within
-  // 15 mm of the surface (the contact lines) 10 %; the rest of the bed is whole. The measure
-  // must give 0.6 and 0.8: neither the contact lines, the air above nor the inner cells count.
-  ContinuumCells c;
-  c.width = 4, c.thickness = 0.003, c.omega = 2.3;
-  const double y0 = -0.012, min_depth = 0.015;
+  // A polar disc, the bed below y = -0.012 m turning with the drum. Its wall cells under the bed
+  // hold 60 % granular phase moving at 0.8 of the wall's speed; those within 15 mm of the surface
+  // (the contact lines) 10 %; the rest of the bed is whole. The measure must give 0.6 and 0.8:
+  // neither the contact lines, the air above nor the inner cells count.
+  const double y0 = -0.012, min_depth = 0.015, omega = 2.3;
   std::size_t expected = 0;
-  for (int r = 0; r < 12; ++r)
-    for (int s = 0; s < 40; ++s) {
-      const double r0 = 0.0075 * r, r1 = 0.0075 * (r + 1), a0 = 2 * M_PI * s / 40, a1 = 2 * M_PI * (s + 1) / 40;
-      const std::vector<double> q = {r0 * std::cos(a0), r0 * std::sin(a0), r1 * std::cos(a0), r1 * std::sin(a0),
-                                     r1 * std::cos(a1), r1 * std::sin(a1), r0 * std::cos(a1), r0 * std::sin(a1)};
-      c.polygon.insert(c.polygon.end(), q.begin(), q.end());
-      c.hz.push_back(c.thickness);
-      const double x = 0.25 * (q[0] + q[2] + q[4] + q[6]), y = 0.25 * (q[1] + q[3] + q[5] + q[7]), depth = y0 - y;
-      double a = depth > 0 ? 1.0 : 0.0, speed = 1.0;
-      if (r == 11 && depth >= min_depth) a = 0.6, speed = 0.8, ++expected;
-      else if (r == 11 && depth > 0) a = 0.1;
-      c.alpha.push_back(a);
-      c.alpha_U.insert(c.alpha_U.end(), {-a * speed * c.omega * y, a * speed * c.omega * x, 0});
-      for (auto* f : {&c.alpha_p, &c.alpha_I, &c.alpha_mu, &c.alpha_C, &c.alpha_regularised, &c.alpha_gamma_dot,
-                      &c.alpha_velocity_variance})
-        f->push_back(a);
-      ++c.n;
-    }
+  ContinuumCells c = polar_disc([&](double x, double y, int ring, double* u) {
+    const double depth = y0 - y;
+    double a = depth > 0 ? 1.0 : 0.0, speed = 1.0;
+    if (ring == 11 && depth >= min_depth) a = 0.6, speed = 0.8, ++expected;
+    else if (ring == 11 && depth > 0) a = 0.1;
+    u[0] = -speed * omega * y, u[1] = speed * omega * x;
+    return a;
+  });
+  c.omega = omega;
   DrumMetrics m;
   m.slope = 0, m.intercept = y0;
   const WallFilm f = wall_film(c, m, min_depth);
