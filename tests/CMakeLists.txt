@@ -86,6 +86,9 @@ if(RHEODRUM_OPENFOAM_TESTS)
   # A continuum drum's malformed drumProperties and coefficient files, refused before meshing.
   add_test(NAME continuum.bad-input COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/bad-input)
   set_tests_properties(continuum.bad-input PROPERTIES TIMEOUT 300)
+  # The drum mesh's wall layers: thicknesses from the wall, checkMesh, a bad count refused.
+  add_test(NAME continuum.wall-layers COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/wall-layers)
+  set_tests_properties(continuum.wall-layers PROPERTIES TIMEOUT 300)
   # A diverging drum stopped at once with its diagnosis (serial, 2 ranks), a killed rank stops the run.
   add_test(NAME continuum.runaway COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/runaway)
   set_tests_properties(continuum.runaway PROPERTIES TIMEOUT 300)

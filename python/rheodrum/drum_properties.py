@@ -45,6 +45,12 @@ def number(low=None, low_open=False, integer=False):
     return check
 
 
+def power_of_two(v):
+    x = _number(v)
+    ok = x is not None and x >= 1 and x == int(x) and int(x) & (int(x) - 1) == 0
+    return None if ok else "a power of 2 (1, 2, 4, 8, ...)"
+
+
 YES_NO = choice("yes", "no")
 ENTRIES = {
     "law": None,  # checked against MuILaws.hpp's laws
@@ -66,6 +72,7 @@ ENTRIES = {
     "cellsPerBead": number(0, low_open=True),
     "ranks": number(1, integer=True),
     "axialCells": number(1, integer=True),
+    "wallLayers": power_of_two,
     "revolutions": number(0, low_open=True),
     "stopWhenSteady": YES_NO,
     "writesPerRevolution": number(0, low_open=True),

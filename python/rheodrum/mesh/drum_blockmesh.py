@@ -21,6 +21,21 @@ import os
 CORNER_BULGE_DEG = 15.0  # angle between a square side's arc and its chord at the corners
 
 
+def wall_grading(nr, layers):
+    """The outer blocks' radial grading (from the wall inwards) and cell count: of the nr uniform
+    cells, the wall's is split into `layers`, and each of the next cells into half as many as the
+    one before (2 ... 1), so that sizes double from the wall's h/layers to h."""
+    if layers == 1:
+        return "1", nr
+    bands, k = [], layers
+    while k > 1 and len(bands) < nr - 1:
+        bands.append((1, k))
+        k //= 2
+    bands.append((nr - len(bands), nr - len(bands)))  # the rest, uniform
+    cells = sum(c for _, c in bands)
+    return "(" + " ".join(f"({length / nr:.10g} {c / cells:.10g} 1)" for length, c in bands) + ")", cells
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--radius", type=float, required=True)
@@ -32,10 +47,16 @@ def main():
                     help="turn the mesh about the axis by this many degrees; the square's corners lie "
                          "at 45 + ROTATE degrees (default: at 0, 90, 180 and 270, away from the free "
                          "surface of a bed filled below the axis)")
+    ap.add_argument("--wall-layers", type=int, default=1,
+                    help="split the wall's cell into this many layers (a power of 2), the next cells "
+                         "halving in size towards it, so that no cell is more than twice its "
+                         "neighbour (default 1: uniform)")
     ap.add_argument("-o", "--out", default="system/blockMeshDict")
     a = ap.parse_args()
     if not (a.radius > 0 and a.cell_size > 0 and a.cell_size < a.radius):
         ap.error("need 0 < --cell-size < --radius")
+    if a.wall_layers < 1 or a.wall_layers & (a.wall_layers - 1):
+        ap.error(f"--wall-layers {a.wall_layers}: must be a power of 2 (1, 2, 4, 8, ...)")
     R, h = a.radius, a.cell_size
     t = a.thickness or h
     s = 0.5 * R                      # half-width of the central square
@@ -51,11 +72,13 @@ def main():
     nz = a.axial_cells
     if nz < 1 or (nz > 1 and not a.periodic):
         ap.error("--axial-cells > 1 needs --periodic (a 2-D mesh has one cell along the axis)")
-    blocks = [("0 1 2 3", n, n), ("4 5 1 0", n, nr), ("5 6 2 1", n, nr), ("6 7 3 2", n, nr), ("7 4 0 3", n, nr)]
+    radial, nr_cells = wall_grading(nr, a.wall_layers)
+    blocks = [("0 1 2 3", n, n, "1"), ("4 5 1 0", n, nr_cells, radial), ("5 6 2 1", n, nr_cells, radial),
+              ("6 7 3 2", n, nr_cells, radial), ("7 4 0 3", n, nr_cells, radial)]
     btext = []
-    for b, nx, ny in blocks:
+    for b, nx, ny, grading in blocks:
         ids = [int(i) for i in b.split()]
-        btext.append(f"    hex ({' '.join(map(str, ids + [i + 8 for i in ids]))}) ({nx} {ny} {nz}) simpleGrading (1 1 1)")
+        btext.append(f"    hex ({' '.join(map(str, ids + [i + 8 for i in ids]))}) ({nx} {ny} {nz}) simpleGrading (1 {grading} 1)")
     arcs = [(4, 5, (0, -R)), (5, 6, (R, 0)), (6, 7, (0, R)), (7, 4, (-R, 0))]
     sides = [(0, 1, (0, -s - bulge)), (1, 2, (s + bulge, 0)), (2, 3, (0, s + bulge)), (3, 0, (-s - bulge, 0))]
     etext = []
@@ -65,7 +88,7 @@ def main():
             etext.append(f"    arc {i + off} {j + off} ({x:.10g} {y:.10g} {z:.10g})")
     wall = "\n".join(f"            ({i} {j} {j + 8} {i + 8})" for i, j, _ in arcs)
     back, front = [], []
-    for b, _, _ in blocks:
+    for b, *_ in blocks:
         ids = [int(i) for i in b.split()]
         back.append(f"            ({ids[0]} {ids[3]} {ids[2]} {ids[1]})")
         front.append(f"            ({ids[0] + 8} {ids[1] + 8} {ids[2] + 8} {ids[3] + 8})")
@@ -97,7 +120,7 @@ def main():
 {chr(10).join(back + front)}
         );
     }}"""
-    cells = (n * n + 4 * n * nr) * nz
+    cells = (n * n + 4 * n * nr_cells) * nz
     text = f"""FoamFile
 {{
     version     2.0;
