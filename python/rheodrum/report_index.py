@@ -116,7 +116,9 @@ def main():
                    "at that level rather than settling late: on this case twice the revolutions did not settle the "
                    "log-linear drum at cellsPerBead 1 nor the Jop and log-linear ones at 0.5, while Jop's is steady "
                    "at cellsPerBead 2 (docs/continuum.md, \"The quick study's level\"); its measures are means over its "
-                   "last writes and carry that oscillation.")
+                   "last writes and carry that oscillation. The wall cells under the bed fill with air carried in where the surface "
+                   "meets the descending wall (a cell-thick film, α < 1); the unsteady drums are those whose film reaches "
+                   "α ≈ 0.4–0.5 and on which the bed slips (docs/continuum.md, \"The air film at the wall\").")
     generated = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     case = a.case or "?"
     steadiness = re.findall(r"steadiness: (spin-up .*?snapshots taken steady)", log)
@@ -129,7 +131,7 @@ def main():
     finding_header = ["continuum case", "median error (bed)", "well-posed bins", "ill-posed, unregularised bins", "regularised bins",
                       "error rises below I", "DEM bed ill-posed for its law"]
     region_header = ["continuum case", "flowing layer", "rising bed", "creeping zone"]
-    cont_header = ["continuum case", "steadiness", "solver time", "directory"]
+    cont_header = ["continuum case", "steadiness", "solver time", "wall cells under the bed (air film)", "directory"]
     stage_header = ["#", "seconds", "stage"]
     mesh_header = ["drum (finer mesh)", "cellsPerBead", "converged at this level (measured)", "angle [°] ± GCI", "surface v / ΩR ± GCI", "layer [mm] ± GCI",
                    "significant: all bins", "well-posed", "ill-posed, unregularised", "regularised", "flowing layer",

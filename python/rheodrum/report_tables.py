@@ -96,13 +96,20 @@ def fit_rows(fits, other_norm=True):
     return rows
 
 
+def wall_film(drum):
+    if not drum or drum.get("wall_granular_fraction") is None:
+        return "—"
+    return f"α {drum['wall_granular_fraction']:.2f}, {drum['wall_speed_over_wall']:.3f} × wall speed"
+
+
 def continuum_rows(folder):
-    """The continuum drums under FOLDER: name, steadiness (granularSteadiness), solver time, directory."""
+    """The continuum drums under FOLDER: name, steadiness (granularSteadiness), solver time, the air
+    film at the wall (compare drum's wall cells under the bed: α and speed over the wall's), directory."""
     rows = []
     for d in sorted(glob.glob(os.path.join(folder, "*"))):
         name = os.path.basename(d)
         if d.endswith(".skipped"):
-            rows.append([name[:-8], read(d).strip(), "", ""])
+            rows.append([name[:-8], read(d).strip(), "", "", ""])
             continue
         log = read(os.path.join(d, "log.foamRun"))
         steady = re.search(r"granularSteadiness: steady at t = ([0-9.eE+-]+)", log)
@@ -114,5 +121,5 @@ def continuum_rows(folder):
                f"centre {float(change[-1][2]):.2f} % R)") if change else ""
         rows.append([name, f"steady at t = {float(steady.group(1)):.2f} s" if steady
                      else f"not steady by t = {float(last_t[-1]):.2f} s{why}" if last_t else "did not run",
-                     f"{float(clock[-1]):.0f} s" if clock else "—", d])
+                     f"{float(clock[-1]):.0f} s" if clock else "—", wall_film(read_json(os.path.join(d, "drum.json"))), d])
     return rows
