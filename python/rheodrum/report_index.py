@@ -117,9 +117,9 @@ def main():
                    "log-linear drum at cellsPerBead 1 nor the Jop and log-linear ones at 0.5, while Jop's is steady "
                    "at cellsPerBead 2 (docs/continuum.md, \"The quick study's level\"); its measures are means over its "
                    "last writes and carry that oscillation. The wall cells under the bed fill with air carried in where the surface "
-                   "meets the descending wall (a cell-thick film, α < 1, growing with time); the unsteady drums' beds slip on it "
-                   "by 3–12 %, the steady ones' by 0–4 %; stopping the slip steadies the fitted Jop drum at cellsPerBead 1, "
-                   "not the log-linear one at 2 (docs/continuum.md, \"The air film at the wall\").")
+                   "meets the descending wall (a cell-thick film, α < 1, growing with time), a numerical artefact on which the bed "
+                   "can slip (the table's speed below 1); where it slips most the drums tend to be unsteady, not always "
+                   "(docs/continuum.md, \"The air film at the wall\").")
     generated = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     case = a.case or "?"
     steadiness = re.findall(r"steadiness: (spin-up .*?snapshots taken steady)", log)
