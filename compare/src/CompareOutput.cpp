@@ -272,8 +272,8 @@ string compare_summary(const Comparison& c) {
   return o.str();
 }
 
-void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const std::vector<int>& region,
-                          const ContinuumCells& c, const string& path) {
+void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const WallFilm& film,
+                          const std::vector<int>& region, const ContinuumCells& c, const string& path) {
   const std::size_t ny = g.ny(), nx = g.nx();
   {
     Hdf5File f = Hdf5File::create(path + ".tmp");
@@ -286,6 +286,8 @@ void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const Dru
     f.attribute("/", "angle_deg", m.angle_deg);
     f.attribute("/", "surface_velocity", m.surface_velocity);
     f.attribute("/", "layer_thickness", m.layer_thickness);
+    f.attribute("/", "wall_granular_fraction", film.granular_fraction);
+    f.attribute("/", "wall_speed_over_wall", film.speed_over_wall);
     f.attribute("/", "bed_occupancy", kBedOccupancy);
     f.create_group("grid");
     f.write("grid/x_edges", g.x_edges, g.x_edges.size(), 1);

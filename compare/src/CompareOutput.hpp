@@ -6,6 +6,7 @@
 #include "BinSampling.hpp"
 #include "Comparison.hpp"
 #include "DrumMetrics.hpp"
+#include "WallFilm.hpp"
 
 namespace rheodrum {
 
@@ -14,8 +15,7 @@ void write_compare_h5(const Comparison& c, const std::string& path);  // write, 
 std::string compare_summary(const Comparison& c);                     // the lines printed
 // `compare drum CASE --fields F`: one continuum drum on bins (alpha, U, p, I, regularised, and the
 // drum-scale measures as attributes), to compare mesh levels or settings bin by bin.
-void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const std::vector<int>& region,
-                          const ContinuumCells& c,
-                          const std::string& path);
+void write_drum_fields_h5(const BinGrid& g, const SampledContinuum& s, const DrumMetrics& m, const WallFilm& film,
+                          const std::vector<int>& region, const ContinuumCells& c, const std::string& path);
 
 }  // namespace rheodrum

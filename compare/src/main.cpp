@@ -93,7 +93,7 @@ int continuum_drum(const std::string& dir, int times, double bin_d, const std::s
   if (!fields_h5.empty()) {
     std::vector<char> bed(s.alpha.size());
     for (std::size_t b = 0; b < bed.size(); ++b) bed[b] = s.alpha[b] >= kBedOccupancy;
-    write_drum_fields_h5(g, s, m, classify_regions(flow, m, bed, o.rigid_tol), c, fields_h5);
+    write_drum_fields_h5(g, s, m, film, classify_regions(flow, m, bed, o.rigid_tol), c, fields_h5);
   }
   std::printf("%s (t = %g s): angle of repose %.1f deg, surface velocity %.4f m/s down-slope (%.2f x the wall speed), "
               "flowing layer %.1f mm, equilibrium surface %.1f mm deep; fastest granular cell %.2f x the wall speed; "

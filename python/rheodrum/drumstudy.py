@@ -58,9 +58,7 @@ def run_one(job):
         layer, surface = drum["flowing_layer_thickness_m"], drum["surface_velocity_m_s"]
         job.update(angle_deg=drum["angle_of_repose_deg"], layer_mm=1e3 * layer if layer is not None else None,
                    surface_velocity_over_wall=surface / drum["wall_speed_m_s"] if surface is not None else None,
-                   fastest_over_wall=drum["fastest_granular_over_wall"],
-                   wall_granular_fraction=drum.get("wall_granular_fraction"),
-                   wall_speed_over_wall=drum.get("wall_speed_over_wall"))
+                   fastest_over_wall=drum["fastest_granular_over_wall"])
     return job
 
 

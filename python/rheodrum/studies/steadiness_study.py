@@ -88,7 +88,8 @@ def main():
         if j.get("rc") == 0:
             m = bin_fields(j["dir"], a.times)
             j.update(angle_deg=m["angle_deg"], surface_velocity_over_wall=m["surface_velocity"] / m["wall_speed"],
-                     layer_mm=1e3 * m["layer_thickness"])
+                     layer_mm=1e3 * m["layer_thickness"], wall_granular_fraction=m["wall_granular_fraction"],
+                     wall_speed_over_wall=m["wall_speed_over_wall"])
     rows = ["| law | cells/bead | cells | steps | steady at [s] | solver wall time [s] | last ΔKE [%] | last Δcentre [%] | angle [°] | u_surf/ΩR | layer [mm] | fastest/ΩR | wall cells: α | wall cells: u/u_wall |",
             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     f = lambda v, s=".3g": "—" if v is None else format(v, s)  # noqa: E731
