@@ -18,6 +18,8 @@ import argparse
 import math
 import os
 
+from rheodrum.drum_properties import power_of_two
+
 CORNER_BULGE_DEG = 15.0  # angle between a square side's arc and its chord at the corners
 
 
@@ -55,8 +57,8 @@ def main():
     a = ap.parse_args()
     if not (a.radius > 0 and a.cell_size > 0 and a.cell_size < a.radius):
         ap.error("need 0 < --cell-size < --radius")
-    if a.wall_layers < 1 or a.wall_layers & (a.wall_layers - 1):
-        ap.error(f"--wall-layers {a.wall_layers}: must be a power of 2 (1, 2, 4, 8, ...)")
+    if power_of_two(a.wall_layers):
+        ap.error(f"--wall-layers {a.wall_layers}: must be {power_of_two(a.wall_layers)}")
     R, h = a.radius, a.cell_size
     t = a.thickness or h
     s = 0.5 * R                      # half-width of the central square
