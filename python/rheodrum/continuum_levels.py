@@ -4,11 +4,15 @@ found per drum — each level's cells, steps, solver time, steadiness, measures,
 finer level and whether it is within the tolerances — and the two things read from it: the level
 ./Allrun runs a quick drum at, and what the report says of a drum's level.
 
-    continuum_levels.py level FILE NAME DEFAULT BUDGET   prints the level ./Allrun runs NAME at
+    continuum_levels.py level FILE NAME DEFAULT [BUDGET]   prints the level ./Allrun runs NAME at
 """
 import json
 import os
 import sys
+
+# The solver time a quick drum may take at its level: what keeps ./Allrun within 10 minutes from a
+# fresh clone on 2 cores (docs/continuum.md, "The quick study's level").
+DRUM_BUDGET_S = 150.0
 
 KEPT = ("level", "cells", "steps", "solver_s", "steady_at", "end_time", "angle_of_repose_deg",
         "surface_velocity_m_s", "flowing_layer_thickness_m", "change_to_finer", "converged")
@@ -25,7 +29,7 @@ def drum(levels, name):
     return next((d for d in levels.get("drums", []) if d["name"] == name), None)
 
 
-def run_level(levels, name, default, budget):
+def run_level(levels, name, default, budget=DRUM_BUDGET_S):
     """The level ./Allrun runs a drum at: its converged level if that run's measured solver time is
     within `budget` seconds, else the finest level within it; `default` where not measured."""
     d = drum(levels, name)
@@ -37,9 +41,10 @@ def run_level(levels, name, default, budget):
     return max(within) if within else default
 
 
-def describe(levels, name, level):
-    """What the measured table says of drum `name` at `level`: converged or not, and that level's
-    change to the next finer one."""
+def describe(levels, name, level, budget=DRUM_BUDGET_S):
+    """What the measured table says of drum `name` at `level`: converged or not, that level's
+    change to the next finer one, and why a drum runs below its converged level (that run's
+    measured solver time beyond `budget`)."""
     d = drum(levels, name)
     if not d:
         return "not measured"
@@ -55,7 +60,13 @@ def describe(levels, name, level):
     conv = d.get("converged_level")
     if conv is None:
         return f"no level up to {finest:g}{step}"
-    return f"yes (converged at {conv:g}){step}" if conv <= level else f"no: converged at {conv:g}{step}"
+    if conv <= level:
+        return f"yes (converged at {conv:g}){step}"
+    there = next((x for x in d["levels"] if x["level"] == conv), {})
+    cost = there.get("solver_s")
+    why = (f" (its run there took {cost:.0f} s of solver, beyond the {budget:.0f} s a drum that keeps ./Allrun "
+           f"within 10 minutes on 2 cores)" if cost is not None and cost > budget else "")
+    return f"no: converged at {conv:g}{why}{step}"
 
 
 def read(path):
@@ -66,6 +77,7 @@ def read(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 6 or sys.argv[1] != "level":
+    if len(sys.argv) not in (5, 6) or sys.argv[1] != "level":
         sys.exit(__doc__)
-    print(f"{run_level(read(sys.argv[2]), sys.argv[3], float(sys.argv[4]), float(sys.argv[5])):g}")
+    budget = float(sys.argv[5]) if len(sys.argv) == 6 else DRUM_BUDGET_S
+    print(f"{run_level(read(sys.argv[2]), sys.argv[3], float(sys.argv[4]), budget):g}")

@@ -118,8 +118,10 @@ def main():
                    "at cellsPerBead 2 (docs/continuum.md, \"The quick study's level\"); its measures are means over its "
                    "last writes and carry that oscillation. The wall cells under the bed fill with air carried in where the surface "
                    "meets the descending wall (a cell-thick film, α < 1, growing with time), a numerical artefact on which the bed "
-                   "can slip (the table's speed below 1); where it slips most the drums tend to be unsteady, not always "
-                   "(docs/continuum.md, \"The air film at the wall\").")
+                   "can slip (the table's speed below 1); where it slips most the drums tend to be unsteady, not always. "
+                   "Giving those cells the bed's viscosity (interfaceViscosity granular) makes every drum steady at "
+                   "cellsPerBead 1 but converges none at a coarser level, and costs the literature Jop drum its "
+                   "converged level 1, so the mixture's viscosity stays (docs/continuum.md, \"The air film at the wall\").")
     generated = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     case = a.case or "?"
     steadiness = re.findall(r"steadiness: (spin-up .*?snapshots taken steady)", log)
