@@ -4,7 +4,7 @@ found per drum — each level's cells, steps, solver time, steadiness, measures,
 finer level and whether it is within the tolerances — and the two things read from it: the level
 ./Allrun runs a quick drum at, and what the report says of a drum's level.
 
-    continuum_levels.py level FILE NAME DEFAULT [BUDGET]   prints the level ./Allrun runs NAME at
+    continuum_levels.py level FILE NAME DEFAULT   prints the level ./Allrun runs NAME at
 """
 import json
 import os
@@ -77,7 +77,6 @@ def read(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (5, 6) or sys.argv[1] != "level":
+    if len(sys.argv) != 5 or sys.argv[1] != "level":
         sys.exit(__doc__)
-    budget = float(sys.argv[5]) if len(sys.argv) == 6 else DRUM_BUDGET_S
-    print(f"{run_level(read(sys.argv[2]), sys.argv[3], float(sys.argv[4]), budget):g}")
+    print(f"{run_level(read(sys.argv[2]), sys.argv[3], float(sys.argv[4])):g}")
