@@ -64,8 +64,8 @@ def describe(levels, name, level, budget=DRUM_BUDGET_S):
         return f"yes (converged at {conv:g}){step}"
     there = next((x for x in d["levels"] if x["level"] == conv), {})
     cost = there.get("solver_s")
-    why = (f" (its run there took {cost:.0f} s of solver, beyond the {budget:.0f} s a drum that keeps ./Allrun "
-           f"within 10 minutes on 2 cores)" if cost is not None and cost > budget else "")
+    why = f" (its run there took {cost:.0f} s of solver, beyond ./Allrun's {budget:.0f} s a drum)" \
+        if cost is not None and cost > budget else ""
     return f"no: converged at {conv:g}{why}{step}"
 
 
