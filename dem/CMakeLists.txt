@@ -12,6 +12,7 @@
 #                    the run in segments, a collision): `dem run --engine lammps`
 #   dem              command/ (the command line: run, sweep, homogenise, contact, ...), linking both
 add_library(rheodrum_data STATIC
+  io/DirectoryLock.cpp
   io/FileCommit.cpp
   io/Hdf5File.cpp
   io/SnapshotReader.cpp

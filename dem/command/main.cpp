@@ -13,6 +13,7 @@
 #include "CaseConfig.hpp"
 #include "Checkpoint.hpp"
 #include "ContactExperiment.hpp"
+#include "DirectoryLock.hpp"
 #include "FieldsWriter.hpp"
 #include "Hdf5File.hpp"
 #include "LammpsCollision.hpp"
@@ -56,6 +57,16 @@ void add_common(CLI::App* app, CommonOptions& o) {
   app->add_option("--np", o.lammps.np, "--engine lammps: MPI ranks, as mpirun -np N")->check(CLI::Range(1, 1000000));
   app->add_option("--launcher", o.lammps.launcher,
                   "--engine lammps: the command that starts LAMMPS's ranks, e.g. \"mpirun -np 64\" or srun (inside a job)");
+}
+
+// The output directory held for this process alone (DirectoryLock.hpp), and a killed run's lock
+// said when taken over.
+DirectoryLock hold_output(const std::string& dir, const std::string& command) {
+  DirectoryLock lock(dir, command);
+  if (!lock.stale_holder().empty())
+    std::fprintf(stderr, "dem: %s: taking over from a run that ended without releasing it (%s)\n", dir.c_str(),
+                 lock.stale_holder().c_str());
+  return lock;
 }
 
 // One run of either engine.
@@ -197,6 +208,7 @@ int sweep_plan(const std::string& case_path, const std::vector<std::string>& ove
 // sweep's ETA (the rest at its least and its most steps, at this invocation's rate so far, else
 // the rate a run under the output directory logged) before each speed.
 void run_sweep(const CommonOptions& o) {
+  const DirectoryLock lock = hold_output(o.out_dir, "dem sweep " + o.case_path);
   const std::vector<SweepSpeed> speeds = sweep_speeds(o.case_path, o.overrides);
   const auto n = static_cast<double>(speeds.front().c.resolved_bead_count());
   const auto started = std::chrono::steady_clock::now();
@@ -217,6 +229,7 @@ void run_sweep(const CommonOptions& o) {
                      format_duration(most / rate).c_str(), rate);
       std::fprintf(stderr, "\n");
     }
+    const DirectoryLock speed_lock = hold_output(dir, "dem sweep " + o.case_path);
     const bool started_here = std::filesystem::exists(dir + "/" + (o.engine == "lammps" ? lammps_state_file : checkpoint_file));
     RunOptions ro{dir, o.threads, o.resume && started_here, previous, -1, o.quiet, o.fixed_threads};
     const RunResult r = run_with(o, s.c, ro);
@@ -261,6 +274,7 @@ CLI::App* add_run(CLI::App& app, RunCli& o) {
 void run_command(const RunCli& r) {
   const CommonOptions& co = r.common;
   const CaseConfig c = load_case(co.case_path, co.overrides);
+  const DirectoryLock lock = hold_output(co.out_dir, "dem run " + co.case_path);
   RunOptions o{co.out_dir, co.threads, co.resume, r.init_from, r.stop_at, co.quiet, co.fixed_threads};
   report(co.out_dir, run_with(co, c, o));
 }

@@ -1,9 +1,12 @@
 // Reproducibility through the `dem` command: a run stopped halfway and resumed ends in exactly
 // the bytes of an uninterrupted one; thread count does not change the result; a sweep chains
-// its speeds.
+// its speeds; one writer per output directory.
 #include <gtest/gtest.h>
+#include <signal.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "Hdf5File.hpp"
 #include "TestSupport.hpp"
@@ -77,4 +80,77 @@ TEST(Sweep, EachSpeedStartsFromThePreviousFinalState) {
   const auto again = test::run_dem("sweep " + test::quick_case_path() + " --out " + dir + " --quiet --resume" +
                                    test::tiny_set_flags({"sweep.rpm=[10.0, 20.0]", "run.snapshots=1"}));
   EXPECT_EQ(again.exit_code, 0) << again.output;
+}
+
+namespace {
+// `dem ARGS` started in the background; its pid.
+int start_dem(const std::string& args, const std::string& log) {
+  const std::string pid_file = log + ".pid";
+  const std::string cmd = "sh -c '" + std::string(DEM_EXECUTABLE) + " " + args + " > " + log + " 2>&1 & echo $! > " +
+                          pid_file + "'";
+  if (std::system(cmd.c_str()) != 0) return -1;
+  return std::stoi(test::read_file(pid_file));
+}
+bool alive(int pid) { return ::kill(pid, 0) == 0; }
+// Waits (at most a minute) until `ready` holds; false if it never did.
+template <class F>
+bool wait_for(F ready) {
+  for (int i = 0; i < 600; ++i) {
+    if (ready()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return false;
+}
+// The tiny case, settling long enough (a few seconds) for a second run to meet the first.
+std::string long_run_args(const std::string& dir, const std::string& extra = "") {
+  return run_args(dir, "--threads 1 --set initial.settle_time=0.6 " + extra);
+}
+}  // namespace
+
+TEST(OneWriter, SecondRunOnTheSameDirectoryIsRefusedAndTheFirstEndsWhole) {
+  const std::string base = test::scratch_dir("one-writer");
+  const std::string dir = base + "/run", alone = base + "/alone";
+  const int first = start_dem(long_run_args(dir), base + "/first.log");
+  ASSERT_GT(first, 0);
+  ASSERT_TRUE(wait_for([&] { return fs::exists(dir + "/checkpoint.bin"); })) << test::read_file(base + "/first.log");
+  ASSERT_TRUE(alive(first)) << "the first run ended before the second started; nothing was tested";
+  for (const std::string& second : {long_run_args(dir, "--resume"), long_run_args(dir),
+                                    "sweep " + test::quick_case_path() + " --out " + dir + " --quiet --threads 1" +
+                                        test::tiny_set_flags({"sweep.rpm=[10.0]"})}) {
+    const auto r = test::run_dem(second);
+    EXPECT_EQ(r.exit_code, 1) << second << "\n" << r.output;
+    EXPECT_NE(r.output.find("in use by another run (pid " + std::to_string(first) + ","), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("choose another --out"), std::string::npos) << r.output;
+  }
+  ASSERT_TRUE(alive(first)) << "the refusals must leave the first run going";
+  ASSERT_TRUE(wait_for([&] { return !alive(first); }));
+  EXPECT_NE(test::read_file(base + "/first.log").find("complete"), std::string::npos) << test::read_file(base + "/first.log");
+  EXPECT_EQ(fs::file_size(dir + "/.lock"), 0u) << "a clean end releases the lock and says so";
+  // Whole: the same bytes as the same run made alone.
+  const auto r = test::run_dem(long_run_args(alone));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(test::read_file(alone + "/checkpoint.bin"), test::read_file(dir + "/checkpoint.bin"));
+  EXPECT_EQ(dataset(alone + "/final.h5", "/particles/position"), dataset(dir + "/final.h5", "/particles/position"));
+  for (int k = 1; k <= 4; ++k) {
+    const std::string snap = "/snapshots/snapshot_0000" + std::to_string(k) + ".h5";
+    EXPECT_EQ(test::read_file(alone + snap), test::read_file(dir + snap)) << snap;
+  }
+}
+
+TEST(OneWriter, KilledRunsLockIsRecognisedAsStale) {
+  const std::string base = test::scratch_dir("stale-lock");
+  const std::string dir = base + "/run";
+  const int first = start_dem(long_run_args(dir), base + "/first.log");
+  ASSERT_GT(first, 0);
+  ASSERT_TRUE(wait_for([&] { return fs::exists(dir + "/checkpoint.bin"); })) << test::read_file(base + "/first.log");
+  ASSERT_EQ(::kill(first, SIGKILL), 0) << "the first run ended before it could be killed; nothing was tested";
+  ASSERT_TRUE(wait_for([&] { return !alive(first); }));
+  ASSERT_NE(test::read_file(dir + "/.lock").find("pid " + std::to_string(first)), std::string::npos)
+      << "the killed run's lock file names it";
+  const auto r = test::run_dem(long_run_args(dir, "--resume"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("taking over from a run that ended without releasing it (pid " + std::to_string(first)),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/final.h5"));
 }
