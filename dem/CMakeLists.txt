@@ -20,10 +20,11 @@ add_library(rheodrum_data STATIC
   fields/FieldErrors.cpp
   fields/FieldsWriter.cpp
   fields/Homogeniser.cpp
+  fields/WallContacts.cpp
 )
 target_include_directories(rheodrum_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_SOURCE_DIR}/fields
                                                 ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rheodrum_data PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+target_link_libraries(rheodrum_data PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES} PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(rheodrum_data PUBLIC RHEODRUM_VERSION="${PROJECT_VERSION}")
 
 add_library(rheodrum_engine STATIC

@@ -9,6 +9,7 @@ add_executable(dem_tests
   dem/test_steadiness.cpp
   dem/test_bad_input.cpp
   dem/test_homogeniser.cpp
+  dem/test_wall.cpp
   dem/test_thread_ranges.cpp
   dem/test_team_barrier.cpp
   dem/test_advance.cpp

@@ -366,6 +366,9 @@ CLI::App* add_homogenise(CLI::App& app, HomogeniseCli& o) {
                     "The axial row of L (dv_z/dx, dv_z/dy): zero (the mean flow is plane) or regressed")
       ->check(CLI::IsMember({"zero", "regressed"}))->capture_default_str();
   homog->add_option("--min-beads", o.hom.min_beads, "Beads per snapshot below which a bin is flagged")->capture_default_str();
+  homog->add_option("--wall-sectors", o.hom.wall_sectors,
+                    "Angular sectors of the drum wall for its stresses, friction and slip (RUN/wall; 0: none)")
+      ->check(CLI::Range(0, 3600))->capture_default_str();
   return homog;
 }
 

@@ -27,6 +27,7 @@ struct HomogeniserOptions {
   TimeProtocol protocol = TimeProtocol::Stream;
   std::int64_t group_size = 10;  // snapshots per group (groups protocol)
   double min_beads = 10;         // mean beads per snapshot below which a bin is flagged
+  std::size_t wall_sectors = 12;  // angular sectors of the wall (WallContacts.hpp); 0: no wall measures
 };
 
 // What identifies the drum a snapshot belongs to; snapshots of different drums cannot mix.

@@ -55,6 +55,24 @@ void write_xdmf(const std::string& path, const std::string& h5name, const std::v
   x.close();
   commit_file(path + ".tmp", path);
 }
+// RUN/wall: the wall's measures per sector (WallContacts.hpp), the sectors' angles beside them.
+void write_wall(Hdf5File& f, const std::string& grp, const WallProfile& w) {
+  f.create_group(grp);
+  f.attribute(grp, "sectors", static_cast<std::int64_t>(w.sectors));
+  f.attribute(grp, "wall_friction", w.friction);
+  f.attribute(grp, "error_blocks", w.error_blocks);
+  f.attribute(grp, "angle_convention", std::string("psi from the bottom of the drum in the wall's direction of motion"));
+  std::vector<double> centre(w.sectors);
+  for (std::size_t k = 0; k < w.sectors; ++k) centre[k] = (static_cast<double>(k) + 0.5) * 360.0 / static_cast<double>(w.sectors);
+  f.write(grp + "/angle", centre, w.sectors, 1);
+  f.attribute(grp + "/angle", "unit", std::string("deg"));
+  f.attribute(grp + "/angle", "description", std::string("sector centre psi (sector k: [k, k + 1) 360/sectors)"));
+  for (const auto& [name, m] : w.measures) {
+    f.write(grp + "/" + name, m.data, w.sectors, 1);
+    f.attribute(grp + "/" + name, "unit", m.unit);
+    f.attribute(grp + "/" + name, "description", m.description);
+  }
+}
 }  // namespace
 
 void write_fields(const std::string& path, const std::vector<HomogenisedRun>& runs, const HomogeniserOptions& o) {
@@ -125,6 +143,7 @@ void write_fields(const std::string& path, const std::vector<HomogenisedRun>& ru
         f.attribute(ds, "unit", fld.unit);
         f.attribute(ds, "description", fld.description);
       }
+      if (r.wall.sectors > 0) write_wall(f, grp + "/wall", r.wall);
     }
     f.close();
   }

@@ -339,7 +339,8 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
                           const std::string& source) {
   if (files.empty()) throw std::invalid_argument(source + ": no snapshots to homogenise");
   if (!(o.bin_size > 0)) throw std::invalid_argument("--bin " + std::to_string(o.bin_size) + " must be > 0 (bead diameters)");
-  const SnapshotData first = read_snapshot(files.front());
+  const bool wall_measured = o.wall_sectors > 0;
+  const SnapshotData first = read_snapshot(files.front(), true, wall_measured);
   HomogenisedRun r;
   r.geometry = DrumGeometry::of(first);
   r.rpm = first.rpm;
@@ -355,16 +356,18 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
   PrimaryFields mean;
   Bins bins(o.bin_size * r.geometry.bead_diameter, r.geometry.drum_radius, r.geometry.length_z);
   FieldErrorEstimator errors(r.geometry, o, total);
+  WallAccumulator wall(r.geometry, {o.wall_sectors, wall_friction_of(r.case_text)});
   mean.resize(bins.size());
   for (std::int64_t k = 0; k < groups; ++k) {
     BinAccumulator acc(r.geometry, o);
     for (std::int64_t s = k * group; s < (k + 1) * group; ++s) {
-      const SnapshotData snap = s == 0 ? first : read_snapshot(files[static_cast<std::size_t>(s)]);
+      const SnapshotData snap = s == 0 ? first : read_snapshot(files[static_cast<std::size_t>(s)], true, wall_measured);
       if (snap.rpm != r.rpm)
         throw std::invalid_argument(snap.path + ": is at " + std::to_string(snap.rpm) + " rpm, the run's first snapshot at " +
                                     std::to_string(r.rpm) + " rpm; give each run directory separately");
       acc.add(snap);
       errors.add(snap);
+      if (wall_measured) wall.add(snap);
       if (s == 0) r.first_snapshot_time = snap.time;
       if (snap.steady >= 0) r.steady_snapshots = std::max<std::int64_t>(r.steady_snapshots, 0) + snap.steady;
     }
@@ -376,6 +379,7 @@ HomogenisedRun homogenise(const std::vector<std::string>& files, const Homogenis
   r.groups = groups;
   r.fields = derive(mean, bins, r.geometry, o);
   r.errors = errors.finish(r.fields);
+  if (wall_measured) r.wall = wall.finish(r.errors.block_length);
   return r;
 }
 

@@ -2,7 +2,7 @@
 // DEM snapshots → continuum fields on bins (SPEC §3): a run's snapshot files through
 // BinnedFields.hpp's BinAccumulator (per-bin sums, memory independent of their number; primaries()
 // turns them into density, velocity, kinetic and contact stress and the regression velocity
-// gradient; derive() gives everything else), with FieldErrors.hpp's errors. See docs/homogenisation.md.
+// gradient; derive() gives everything else), with FieldErrors.hpp's errors and WallContacts.hpp's wall. See docs/homogenisation.md.
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -11,6 +11,7 @@
 
 #include "BinnedFields.hpp"
 #include "FieldErrors.hpp"
+#include "WallContacts.hpp"
 
 namespace rheodrum {
 
@@ -23,6 +24,7 @@ struct HomogenisedRun {
   FieldErrorSummary errors;            // how the *_err fields were estimated (FieldErrors.hpp)
   double first_snapshot_time = NAN;    // [s] of the run's clock (the spin-up ended one interval before)
   FieldSet fields;
+  WallProfile wall;                    // the bead–wall contacts per sector (none in situ)
 };
 
 

@@ -21,7 +21,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.colors as colors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+
 import numpy as np  # noqa: E402
+
+from rheodrum import dem_wall  # noqa: E402
 
 THETA_BINS = np.logspace(math.log10(0.01), math.log10(45.0), 51)
 
@@ -41,6 +44,10 @@ def load(path):
             r["name"], r["rpm"] = name, float(g.attrs["rpm"])
             r["smallest_resolved_I"] = float(g.attrs.get("smallest_resolved_I", np.nan))
             r["error_blocks"] = int(g.attrs.get("error_blocks", 0))
+            r["omega"] = float(g.attrs["omega"])
+            wall = dem_wall.read_wall(g)
+            if wall is not None:
+                r["wall"] = wall
             runs.append(r)
     if not runs:
         sys.exit(f"figures: {path} holds no runs")
@@ -66,6 +73,88 @@ def drum_map(grid, radius, data, mask, title, label, norm, cmap):
     ax.set_title(title)
     fig.colorbar(m, ax=ax, label=label)
     return fig
+
+
+def wall_figure(runs, radius):
+    """Slip of the wall contacts (contact points, bead centres) in units of the wall speed, the
+    mobilised wall friction and the sliding fraction, around the wall; one curve per speed, 1σ bars."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for r, colour in zip(runs, plt.cm.viridis(np.linspace(0, 0.9, len(runs)))):
+        w, speed = r["wall"], abs(r["omega"]) * radius
+        label = f"{r['rpm']:g} rpm"
+        scale = 1 / speed if speed > 0 else 1.0
+        for key, style, text in (("contact_slip", "-", "contact points"), ("centre_slip", "--", "centres")):
+            axes[0].errorbar(w["angle"], w[key] * scale, yerr=w[key + "_err"] * scale, fmt=style, color=colour,
+                             capsize=2, label=f"{label}, {text}")
+        axes[1].errorbar(w["angle"], w["friction"], yerr=w["friction_err"], fmt="-o", ms=3, color=colour, capsize=2,
+                         label=label)
+        axes[2].plot(w["angle"], w["sliding_fraction"], "-o", ms=3, color=colour, label=label)
+    mu_c = runs[0]["wall"]["friction_coefficient"]
+    axes[1].axhline(mu_c, color="k", ls=":", lw=1, label=f"μ_c = {mu_c:g}")
+    axes[0].axhline(0, color="k", lw=0.5)
+    axes[0].set_ylabel("slip / ΩR" if all(r["omega"] != 0 for r in runs) else "slip [m/s]")
+    axes[1].set_ylabel("μ_w,eff = τ_w / σ_w")
+    axes[2].set_ylabel("fraction of contacts sliding")
+    for ax in axes:
+        ax.set_xlabel("ψ: angle from the bottom, in the wall's motion [deg]")
+        ax.set_xlim(0, 360)
+        ax.set_xticks(range(0, 361, 90))
+    axes[0].legend(fontsize=6)
+    axes[1].legend(fontsize=7)
+    fig.suptitle("the drum wall: slip, mobilised friction, sliding (sectors without contacts left out)")
+    fig.tight_layout()
+    return fig
+
+
+def wall_figure(runs, radius):
+    """Slip of the wall contacts (contact points, bead centres) in units of the wall speed, the
+    mobilised wall friction and the sliding fraction, around the wall; one curve per speed, 1σ bars."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for r, colour in zip(runs, plt.cm.viridis(np.linspace(0, 0.9, len(runs)))):
+        w, speed = r["wall"], abs(r["omega"]) * radius
+        label = f"{r['rpm']:g} rpm"
+        scale = 1 / speed if speed > 0 else 1.0
+        for key, style, text in (("contact_slip", "-", "contact points"), ("centre_slip", "--", "centres")):
+            axes[0].errorbar(w["angle"], w[key] * scale, yerr=w[key + "_err"] * scale, fmt=style, color=colour,
+                             capsize=2, label=f"{label}, {text}")
+        axes[1].errorbar(w["angle"], w["friction"], yerr=w["friction_err"], fmt="-o", ms=3, color=colour, capsize=2,
+                         label=label)
+        axes[2].plot(w["angle"], w["sliding_fraction"], "-o", ms=3, color=colour, label=label)
+    mu_c = runs[0]["wall"]["friction_coefficient"]
+    axes[1].axhline(mu_c, color="k", ls=":", lw=1, label=f"μ_c = {mu_c:g}")
+    axes[0].axhline(0, color="k", lw=0.5)
+    axes[0].set_ylabel("slip / ΩR" if all(r["omega"] != 0 for r in runs) else "slip [m/s]")
+    axes[1].set_ylabel("μ_w,eff = τ_w / σ_w")
+    axes[2].set_ylabel("fraction of contacts sliding")
+    for ax in axes:
+        ax.set_xlabel("ψ: angle from the bottom, in the wall's motion [deg]")
+        ax.set_xlim(0, 360)
+        ax.set_xticks(range(0, 361, 90))
+    axes[0].legend(fontsize=6)
+    axes[1].legend(fontsize=7)
+    fig.suptitle("the drum wall: slip, mobilised friction, sliding (sectors without contacts left out)")
+    fig.tight_layout()
+    return fig
+
+
+def wall_summary(w):
+    """The whole wall's contact-weighted means and the range of μ_w,eff over well-sampled sectors."""
+    n = np.nan_to_num(w["contacts"])
+    total = n.sum()
+    mean = lambda key: float(np.nansum(w[key] * n) / total) if total > 0 else math.nan  # noqa: E731
+    sampled = (n >= 1) & np.isfinite(w["friction"])
+    mu = w["friction"][sampled]
+    return {"contacts": float(total), "contact_slip": mean("contact_slip"), "centre_slip": mean("centre_slip"),
+            "sliding_fraction": mean("sliding_fraction"),
+            "friction_range": (float(mu.min()), float(mu.max())) if mu.size else (math.nan, math.nan)}
+
+
+def wall_row(r, radius):
+    s, speed = wall_summary(r["wall"]), abs(r["omega"]) * radius
+    slip = lambda v: format(v / speed, ".3f") if speed > 0 else f"{v:.3g} m/s"  # noqa: E731
+    return (f"<tr><td>{r['rpm']:g} rpm</td><td>{s['contacts']:.0f}</td><td>{slip(s['contact_slip'])}</td>"
+            f"<td>{slip(s['centre_slip'])}</td><td>{s['sliding_fraction']:.3f}</td>"
+            f"<td>{s['friction_range'][0]:.3f} to {s['friction_range'][1]:.3f}</td></tr>")
 
 
 def main():
@@ -104,6 +193,10 @@ def main():
         ax.set_ylabel("valid bins")
         ax.set_title(f"{n}: coaxiality angle")
         save(fig, a.out, f"hist_theta_{n}.png", written)
+
+    walled = [r for r in runs if "wall" in r]
+    if walled:
+        save(wall_figure(walled, radius), a.out, "wall.png", written)
 
     # θ histograms of all runs as rows, ordered by speed.
     rows = []
@@ -200,6 +293,10 @@ def main():
                 rows_html.append(f"<tr><td>{html.escape(law) if first else ''}</td><td>{html.escape(name)}</td>"
                                  f"<td>{v['value']:.5g}</td><td>{v['std_error']:.2g}</td>"
                                  f"<td>{format(fit['rmse'], '.4f') if first else ''}</td></tr>")
+    wall_rows = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in dem_wall.summary_row(r["rpm"], r["omega"], radius, r["wall"]))
+                        + "</tr>" for r in runs if "wall" in r)
+    wall_html = (f"<h2>The drum wall</h2><p>{html.escape(dem_wall.NOTE)} Around the wall: wall.png.</p><table><tr>"
+                 + "".join(f"<th>{html.escape(h)}</th>" for h in dem_wall.HEADER) + f"</tr>{wall_rows}</table>" if wall_rows else "")
     imgs = "\n".join(f'<figure><img src="{w}" alt="{w}"><figcaption>{w}</figcaption></figure>' for w in written)
     page = f"""<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>rheodrum: DEM fields and friction-law fits</title>
@@ -214,6 +311,7 @@ img{{max-width:520px}}</style></head><body>
 <table><tr><th>law</th><th>parameter</th><th>value</th><th>std. error</th><th>RMSE</th></tr>
 {''.join(rows_html)}
 </table>
+{wall_html}
 {imgs}
 </body></html>
 """

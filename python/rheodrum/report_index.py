@@ -9,6 +9,7 @@ import os
 import re
 import time
 
+from rheodrum import dem_wall
 from rheodrum.continuum_levels import describe, read as read_levels
 from rheodrum.report_tables import (continuum_rows, page_arguments, fit_rows, fmt, layer_mm, read, read_json, stages,
                                     surface_ratio, table_html, table_md, write_pages)
@@ -76,6 +77,8 @@ def growth_rows(out):
 def main():
     a = page_arguments(__doc__)
     out = a.out
+    dem_h5 = os.path.join(out, "dem.h5")
+    wall_rows = [dem_wall.summary_row(*w) for w in dem_wall.read_walls(dem_h5)] if os.path.exists(dem_h5) else []
     log = read(os.path.join(out, "dem/log.txt")) or "\n".join(read(p) for p in sorted(glob.glob(os.path.join(out, "dem/rpm*/log.txt"))))
     beads = re.search(r"(\d+) beads", log)
     rates = re.findall(r"([0-9.e+]+) particle-steps/s$", log, flags=re.M)
@@ -169,6 +172,8 @@ flowing layer down the slope, the creeping zone is the rest (slow, against the d
 <p>{html.escape(growth_note or "not run")}</p>{table_html(growth_header, growth) if growth else ""}
 <p>{html.escape(growth_dem) if growth else ""}</p>
 {'<img src="growth/growth_map.png">' if os.path.exists(os.path.join(out, "report/growth/growth_map.png")) else ''}
+<h2>The drum wall (DEM)</h2><p>{html.escape(dem_wall.NOTE)}</p>{table_html(dem_wall.HEADER, wall_rows) if wall_rows else "<p>no wall measures in dem.h5</p>"}
+{'<img src="dem/wall.png">' if os.path.exists(os.path.join(out, "report/dem/wall.png")) else ''}
 <h2>Friction-law fits to the DEM</h2>{table_html(fit_header, fit_table)}
 <p>DEM figures (maps, μ(I), φ(I), coaxiality): <a href="dem/index.html">dem/index.html</a>; fits:
 <a href="fits/fits.json">fits.json</a>, OpenFOAM fragment <a href="fits/muIFits">muIFits</a>.</p>
@@ -207,6 +212,12 @@ By region of the DEM's flow (median |U − v| / ΩR, bins):
 {table_md(growth_header, growth) if growth else ""}
 
 {growth_dem if growth else ""}
+
+## The drum wall (DEM)
+
+{dem_wall.NOTE}
+
+{table_md(dem_wall.HEADER, wall_rows) if wall_rows else "no wall measures in dem.h5"}
 
 ## Friction-law fits (compare fit, {fits.get('bins', '?')} valid bins)
 

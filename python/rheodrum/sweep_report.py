@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 
+from rheodrum import dem_wall
 from rheodrum.compare_codes import REGIONS, codes
 from rheodrum.report_tables import (continuum_rows, page_arguments, fit_rows, fmt, layer_mm, read, read_json, stages, surface_ratio,
                                    table_html, table_md, write_pages)
@@ -146,6 +147,8 @@ def trend_figures(out, speeds, metrics, fits):
 def main():
     a = page_arguments(__doc__)
     out = a.out
+    dem_h5 = os.path.join(out, "dem.h5")
+    wall_rows = [dem_wall.summary_row(*w) for w in dem_wall.read_walls(dem_h5)] if os.path.exists(dem_h5) else []
     import h5py
     with h5py.File(os.path.join(out, "dem.h5"), "r") as h5:
         groups = sorted((k for k in h5 if k.startswith("rpm")), key=speed_of)
@@ -241,6 +244,8 @@ td,th{{border:1px solid #bbb;padding:3px 8px;font-size:85%}} img{{max-width:100%
 <p>θ: the angle between the principal axes of stress and strain rate (dem.h5 theta), median over the valid bins
 of each region (compare's regions at that speed); |D_vol|/|D_dev| over the valid bed. DEM figures, one row per speed
 where the figure has one: <a href="dem/index.html">dem/index.html</a>.</p>
+<h2>The drum wall (DEM)</h2><p>{html.escape(dem_wall.NOTE)}</p>{table_html(dem_wall.HEADER, wall_rows) if wall_rows else "<p>no wall measures in dem.h5</p>"}
+{'<img src="dem/wall.png">' if os.path.exists(os.path.join(out, "report/dem/wall.png")) else ''}
 <h2>Friction-law fits ({html.escape(norm)})</h2>{table_html(fit_header, fit_table)}
 <p>All speeds' valid bins together (the reference study's fit), then each speed's alone; the pooled fit also in the other
 stress norm, labelled. Files: <a href="fits/fits.json">fits/fits.json</a>, fits/rpmNN/fits.json.</p>
@@ -261,6 +266,12 @@ compare at each speed: report/compare/rpmNN/compare.html.
 {table_md(dem_header, dem_rows)}
 
 {table_md(trend_header, trend_rows)}
+
+## The drum wall (DEM)
+
+{dem_wall.NOTE}
+
+{table_md(dem_wall.HEADER, wall_rows) if wall_rows else "no wall measures in dem.h5"}
 
 ## Friction-law fits ({norm})
 

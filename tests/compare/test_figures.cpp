@@ -76,13 +76,14 @@ TEST(Figures, SmallDrumProducesEveryPromisedFile) {
     }
     ++files;
   }
-  // Per run: 4 maps and a histogram; then the stacked histograms, θ(I), collinearity, φ(I), μ(I), index.
-  EXPECT_EQ(files, 11u) << manifest;
+  // Per run: 4 maps and a histogram; then the wall, the stacked histograms, θ(I), collinearity, φ(I), μ(I), index.
+  EXPECT_EQ(files, 12u) << manifest;
   for (const char* name : {"map_kinetic_contact_rpm22.1.png", "map_divergence_rpm22.1.png", "map_compressibility_rpm22.1.png",
-                           "map_theta_rpm22.1.png", "hist_theta_rpm22.1.png", "hist_theta_all.png", "theta_vs_I.png",
+                           "map_theta_rpm22.1.png", "hist_theta_rpm22.1.png", "wall.png", "hist_theta_all.png", "theta_vs_I.png",
                            "collinearity.png", "phi_vs_I.png", "mu_vs_I.png", "index.html"})
     EXPECT_TRUE(fs::exists(dir / "fig" / name)) << name;
   EXPECT_EQ(slurp(d + "/fig/index.html").find("not fitted") != std::string::npos, any_not_fitted);
+  EXPECT_NE(slurp(d + "/fig/index.html").find("<h2>The drum wall</h2>"), std::string::npos);
 }
 
 TEST(Figures, CompareFitRefusesWhatItCannotFit) {
