@@ -84,6 +84,10 @@ if(RHEODRUM_OPENFOAM_TESTS)
   add_test(NAME continuum.shear-growth
            COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/shear-growth/Allrun $<TARGET_FILE:stability>)
   set_tests_properties(continuum.shear-growth PROPERTIES TIMEOUT 600)
+  # The Coulomb wall (coulombWallVelocity) in plane shear of a mu(I) layer: a sliding plug below
+  # mu1, no slip and then slip at mu(I) = muW between mu1 and mu2, each within 1 %; a no-slip wall fails it.
+  add_test(NAME continuum.coulomb-wall COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/coulomb-wall/Allrun)
+  set_tests_properties(continuum.coulomb-wall PROPERTIES TIMEOUT 900)
   # A continuum drum's malformed drumProperties and coefficient files, refused before meshing.
   add_test(NAME continuum.bad-input COMMAND ${PROJECT_SOURCE_DIR}/tests/continuum/bad-input)
   set_tests_properties(continuum.bad-input PROPERTIES TIMEOUT 300)

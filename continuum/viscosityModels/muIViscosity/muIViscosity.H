@@ -134,9 +134,6 @@ protected:
         //- A field the model computes and writes with the solution
         static IOobject writtenField(const word& name, const volVectorField& U);
 
-        //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
-        tmp<volScalarField> granularPressure() const;
-
         //- The phase fraction, 1 until it exists
         tmp<volScalarField> phaseFraction() const;
 
@@ -194,6 +191,10 @@ public:
 
     //- Runtime type information
     TypeName("muIViscosity");
+
+    //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
+    //  (public: the Coulomb wall, coulombWallVelocity, takes the same pressure)
+    tmp<volScalarField> granularPressure() const;
 
     // Constructors
 

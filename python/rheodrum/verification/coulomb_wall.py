@@ -1,0 +1,52 @@
+"""Plane shear of a mu(I) layer over a Coulomb wall (continuum/verification/coulomb-wall, SPEC §5c):
+a plate at speed U0 drives a layer of depth h at uniform pressure p (no gravity) over a wall of
+friction muW. Steady, the shear stress is uniform, so mu(I) is too:
+  muW < mu1: the layer cannot shear; it slides as a plug, slip U0;
+  mu(I(U0/h)) <= muW: no slip;
+  otherwise mu(I*) = muW, I* = I0 (muW - mu1)/(mu2 - muW), and slip U0 - h I* sqrt(p/rhoP)/d.
+
+    coulomb_wall TIME_DIR MU_W U0     exit 1 unless the wall's slip is within 1 % of U0 (plug,
+                                      no slip) or of the expected slip (sliding)
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+from rheodrum import ROOT
+from rheodrum.coefficients import coefficient_blocks
+from rheodrum.foam_ascii import internal_field, patch_values
+
+H, P, D, RHO_P = 0.03, 100.0, 0.003, 2500.0  # the case's depth, pressure (pRefValue), bead, particle density
+
+
+def expected(mu_w, u0):
+    """(regime, slip) of the analytic answer."""
+    mu1, mu2, I0 = (coefficient_blocks(os.path.join(ROOT, "cases/common/continuum/constant/muILiterature"))["JopMuI"][k]
+                    for k in ("mu1", "mu2", "I0"))
+    if mu_w < mu1:
+        return "plug", u0
+    I = u0 / H * D * math.sqrt(RHO_P / P)
+    if mu1 + (mu2 - mu1) / (I0 / I + 1) <= mu_w:
+        return "no slip", 0.0
+    I_star = I0 * (mu_w - mu1) / (mu2 - mu_w)
+    return "sliding", u0 - H * I_star * math.sqrt(P / RHO_P) / D
+
+
+def main():
+    t, mu_w, u0 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+    regime, slip = expected(mu_w, u0)
+    wall = patch_values(f"{t}/U", "wall", vector=True)[:, 0]
+    measured = float(np.mean(wall))
+    mu = internal_field(f"{t}/muI", cells=60)
+    scale = slip if regime == "sliding" else u0
+    error = abs(measured - slip) / scale
+    print(f"coulomb wall: muW {mu_w:g}, plate {u0:g} m/s: {regime}, slip {measured:.5f} m/s against {slip:.5f} "
+          f"({100 * error:.2f} % of {'the slip' if regime == 'sliding' else 'U0'}); mu in the layer "
+          f"{mu.min():.4f}-{mu.max():.4f} (t = {t} s)")
+    return 0 if error < 0.01 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
