@@ -77,6 +77,8 @@ ENTRIES = {
     "stopWhenSteady": YES_NO,
     "writesPerRevolution": number(0, low_open=True),
     "meshRotation": number(),
+    "wall": choice("noSlip", "coulomb"),
+    "wallFriction": number(0),
 }
 HEADER = ("version", "format", "class", "object", "location", "note")  # the FoamFile block's
 
@@ -98,6 +100,9 @@ def problems(path, values, literature):
         why = check(value) if check else None
         if why:
             out.append(f"{path}: {key} {value}: must be {why}")
+    if values.get("wall") == "coulomb" and "wallFriction" not in values:
+        out.append(f"{path}: wall coulomb: needs wallFriction (mu_w ≥ 0: the DEM's mobilised wall friction, "
+                   "dem.h5 RUN/wall/friction, docs/homogenisation.md)")
     law = values.get("law")
     if law is None:
         out.append(f"{path}: no entry 'law' (one of {', '.join(known)})")

@@ -4,7 +4,8 @@ drum: diameter, speed, fill, beads) and its constant/drumProperties (continuum c
     continuum/mesh/drum-case-derived dem.toml constant/drumProperties > constant/drumDerived
 
 omega = 2π rpm/60; rhoBulk = φ ρ_p; bedTop: the height of the flat bed holding the fill fraction
-of the disc; pRefY: a point in the air; cellSize = d / cellsPerBead; endTime = revolutions · 60/rpm.
+of the disc; pRefY: a point in the air; cellSize = d / cellsPerBead; endTime = revolutions · 60/rpm;
+drumWallVelocity: the drum wall's condition on U (wall noSlip or coulomb).
 """
 import math
 import os
@@ -72,6 +73,11 @@ def main():
     print(f"cellSize        {f['particleDiameter'] / f['cellsPerBead']:.10g};")
     print(f"endTime         {f['revolutions'] * period:.10g};")
     print(f"writeInterval   {period / f['writesPerRevolution']:.10g};")
+    # The drum wall's velocity condition (0.orig/U): no slip, or Coulomb friction (coulombWallVelocity).
+    wall = ["type rotatingWallVelocity;"]
+    if v.get("wall", "noSlip") == "coulomb":
+        wall = ["type coulombWallVelocity;", f"muW {float(v['wallFriction']):.10g};"]
+    print("drumWallVelocity { " + " ".join(wall) + f" origin (0 0 0); axis (0 0 1); omega {2 * math.pi * f['rpm'] / 60:.10g}; }}")
 
 
 if __name__ == "__main__":
