@@ -106,57 +106,6 @@ def wall_figure(runs, radius):
     return fig
 
 
-def wall_figure(runs, radius):
-    """Slip of the wall contacts (contact points, bead centres) in units of the wall speed, the
-    mobilised wall friction and the sliding fraction, around the wall; one curve per speed, 1σ bars."""
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-    for r, colour in zip(runs, plt.cm.viridis(np.linspace(0, 0.9, len(runs)))):
-        w, speed = r["wall"], abs(r["omega"]) * radius
-        label = f"{r['rpm']:g} rpm"
-        scale = 1 / speed if speed > 0 else 1.0
-        for key, style, text in (("contact_slip", "-", "contact points"), ("centre_slip", "--", "centres")):
-            axes[0].errorbar(w["angle"], w[key] * scale, yerr=w[key + "_err"] * scale, fmt=style, color=colour,
-                             capsize=2, label=f"{label}, {text}")
-        axes[1].errorbar(w["angle"], w["friction"], yerr=w["friction_err"], fmt="-o", ms=3, color=colour, capsize=2,
-                         label=label)
-        axes[2].plot(w["angle"], w["sliding_fraction"], "-o", ms=3, color=colour, label=label)
-    mu_c = runs[0]["wall"]["friction_coefficient"]
-    axes[1].axhline(mu_c, color="k", ls=":", lw=1, label=f"μ_c = {mu_c:g}")
-    axes[0].axhline(0, color="k", lw=0.5)
-    axes[0].set_ylabel("slip / ΩR" if all(r["omega"] != 0 for r in runs) else "slip [m/s]")
-    axes[1].set_ylabel("μ_w,eff = τ_w / σ_w")
-    axes[2].set_ylabel("fraction of contacts sliding")
-    for ax in axes:
-        ax.set_xlabel("ψ: angle from the bottom, in the wall's motion [deg]")
-        ax.set_xlim(0, 360)
-        ax.set_xticks(range(0, 361, 90))
-    axes[0].legend(fontsize=6)
-    axes[1].legend(fontsize=7)
-    fig.suptitle("the drum wall: slip, mobilised friction, sliding (sectors without contacts left out)")
-    fig.tight_layout()
-    return fig
-
-
-def wall_summary(w):
-    """The whole wall's contact-weighted means and the range of μ_w,eff over well-sampled sectors."""
-    n = np.nan_to_num(w["contacts"])
-    total = n.sum()
-    mean = lambda key: float(np.nansum(w[key] * n) / total) if total > 0 else math.nan  # noqa: E731
-    sampled = (n >= 1) & np.isfinite(w["friction"])
-    mu = w["friction"][sampled]
-    return {"contacts": float(total), "contact_slip": mean("contact_slip"), "centre_slip": mean("centre_slip"),
-            "sliding_fraction": mean("sliding_fraction"),
-            "friction_range": (float(mu.min()), float(mu.max())) if mu.size else (math.nan, math.nan)}
-
-
-def wall_row(r, radius):
-    s, speed = wall_summary(r["wall"]), abs(r["omega"]) * radius
-    slip = lambda v: format(v / speed, ".3f") if speed > 0 else f"{v:.3g} m/s"  # noqa: E731
-    return (f"<tr><td>{r['rpm']:g} rpm</td><td>{s['contacts']:.0f}</td><td>{slip(s['contact_slip'])}</td>"
-            f"<td>{slip(s['centre_slip'])}</td><td>{s['sliding_fraction']:.3f}</td>"
-            f"<td>{s['friction_range'][0]:.3f} to {s['friction_range'][1]:.3f}</td></tr>")
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("dem_h5")
