@@ -45,6 +45,8 @@ std::string lock_file(const std::string& dir) { return dir + "/.lock"; }
 DirectoryLock::DirectoryLock(const std::string& dir, const std::string& command) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::runtime_error(dir + ": cannot create output directory" + (ec ? ": " + ec.message() : std::string()));
   const std::string path = lock_file(dir);
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot open the output directory's lock: " + std::strerror(errno));

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "muIViscosity.H"
+#include "coulombWallVelocityFvPatchVectorField.H"
 #include "MuILaws.hpp"
 #include "fvcGrad.H"
 #include "fvcSnGrad.H"
@@ -189,6 +190,23 @@ void Foam::viscosityModels::muIViscosity::calcFaceNu
             gammaDotf.boundaryField()[patchi], pf.boundaryField()[patchi], alphaf.boundaryField()[patchi],
             nuf.boundaryFieldRef()[patchi]
         );
+        limitAtCoulombWall(patchi, nuf.boundaryFieldRef()[patchi], pf.boundaryField()[patchi], alphaf.boundaryField()[patchi]);
+    }
+}
+
+
+void Foam::viscosityModels::muIViscosity::limitAtCoulombWall
+(
+    const label patchi,
+    scalarField& nu,
+    const scalarField& p,
+    const scalarField& alpha
+) const
+{
+    const fvPatchVectorField& Up = U_.boundaryField()[patchi];
+    if (isA<coulombWallVelocityFvPatchVectorField>(Up))
+    {
+        refCast<const coulombWallVelocityFvPatchVectorField>(Up).limitViscosity(nu, p, alpha, rho_.value());
     }
 }
 
@@ -285,6 +303,7 @@ void Foam::viscosityModels::muIViscosity::calcNu()
             nu_.boundaryFieldRef()[patchi], I_.boundaryFieldRef()[patchi], mu_.boundaryFieldRef()[patchi],
             regularised_.boundaryFieldRef()[patchi], wellposedness_.boundaryFieldRef()[patchi]
         );
+        limitAtCoulombWall(patchi, nu_.boundaryFieldRef()[patchi], p.boundaryField()[patchi], alpha.boundaryField()[patchi]);
     }
     if (stencil_ == stencilType::face)
     {

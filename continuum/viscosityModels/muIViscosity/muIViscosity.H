@@ -131,6 +131,9 @@ protected:
 
     // Protected Member Functions
 
+        //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
+        tmp<volScalarField> granularPressure() const;
+
         //- A field the model computes and writes with the solution
         static IOobject writtenField(const word& name, const volVectorField& U);
 
@@ -143,6 +146,9 @@ protected:
 
         //- Evaluate nu and the written fields from the velocity and the pressure
         virtual void calcNu();
+
+        //- The viscosity at a Coulomb wall's faces capped by its friction (coulombWallVelocity)
+        void limitAtCoulombWall(const label patchi, scalarField& nu, const scalarField& p, const scalarField& alpha) const;
 
         //- nuf from the face strain rates, for viscosityStencil face
         void calcFaceNu(const volTensorField& gradU, const volScalarField& p, const volScalarField& alpha);
@@ -192,9 +198,6 @@ public:
     //- Runtime type information
     TypeName("muIViscosity");
 
-    //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
-    //  (public: the Coulomb wall, coulombWallVelocity, takes the same pressure)
-    tmp<volScalarField> granularPressure() const;
 
     // Constructors
 

@@ -37,14 +37,21 @@ def expected(mu_w, u0):
 def main():
     t, mu_w, u0 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
     regime, slip = expected(mu_w, u0)
-    wall = patch_values(f"{t}/U", "wall", vector=True)[:, 0]
-    measured = float(np.mean(wall))
+    # The slip is the jump between the wall (at rest) and the layer: the layer's velocity profile,
+    # fitted over its interior rows (4 rows from each wall left out: the rows at the wall take the
+    # jump into their strain rate), extrapolated to the wall.
+    u = internal_field(f"{t}/U", vector=True)[:, 0].reshape(-1, 2).mean(axis=1)  # rows of 2 cells, bottom first
+    y = (np.arange(u.size) + 0.5) * H / u.size
+    inner = slice(4, u.size - 4)
+    slope, intercept = np.polyfit(y[inner], u[inner], 1)
+    measured = float(intercept) - float(np.mean(patch_values(f"{t}/U", "wall", vector=True)[:, 0]))
     mu = internal_field(f"{t}/muI", cells=60)
     scale = slip if regime == "sliding" else u0
     error = abs(measured - slip) / scale
+    inside = mu.reshape(-1, 2).mean(axis=1)[inner]
     print(f"coulomb wall: muW {mu_w:g}, plate {u0:g} m/s: {regime}, slip {measured:.5f} m/s against {slip:.5f} "
-          f"({100 * error:.2f} % of {'the slip' if regime == 'sliding' else 'U0'}); mu in the layer "
-          f"{mu.min():.4f}-{mu.max():.4f} (t = {t} s)")
+          f"({100 * error:.2f} % of {'the slip' if regime == 'sliding' else 'U0'}); mu in the layer's interior "
+          f"{inside.min():.4f}-{inside.max():.4f}, shear rate {slope:.3f} 1/s (t = {t} s)")
     return 0 if error < 0.01 else 1
 
 

@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-    rheodrum: boundary conditions for OpenFOAM v1912
+    rheodrum: mu(I) viscosity models for OpenFOAM v1912
 
 Class
     Foam::coulombWallVelocityFvPatchVectorField
@@ -10,18 +10,25 @@ Group
 Description
     A rotating wall with Coulomb friction for the granular phase (SPEC 5c): the bed sticks to
     the wall while the wall shear stress it needs is below muW p, and slides with the shear
-    stress at muW p, opposing the slip, beyond. With u_t the tangential velocity of the cell
-    next to a face relative to the wall (rotatingWallVelocity's motion), eta the mixture's
-    dynamic viscosity at the face and 1/delta its deltaCoeff, the stress that sticking needs
-    is tauStick = eta |u_t|/delta. A face sticks (the wall's velocity, fixed) while
-    tauStick <= muW p; otherwise it fixes only the normal velocity (no penetration) and the
-    tangential gradient -(muW p/eta) u_t/|u_t|, so that the momentum equation takes exactly
-    muW p through it (a directionMixed condition). That is Coulomb's law unregularised, with
-    the stick/slide switch and eta, p of the latest evaluation. A sliding face keeps sliding
-    while its slip has the sign of u_t (tauStick = eta |u_s|/delta + muW p there), and sticks
-    when the slip stops. p is the pressure the mu(I) model of the granular phase uses (its
-    pressure entry: total, or granular), floored at 0. Faces whose granular volume fraction
-    is below alphaMin (the air) stick: the air's wall is no-slip.
+    stress at muW p, against the slip, beyond.
+
+    The velocity is the wall's (rotatingWallVelocity's motion, fixed in every component); the
+    friction limits the granular viscosity at the wall's faces, as OpenFOAM's wall functions do
+    for nut: with u_t the tangential velocity of the cell next to a face relative to the wall
+    and 1/delta the face's deltaCoeff, the mu(I) model (muIViscosity) caps its face value at
+
+        nu_w = muW p/(rho |u_t|/delta),
+
+    so that the stress through the face, rho nu |u_t|/delta, is min(its own, muW p): Coulomb's
+    law, with the switch and p, u_t of the latest evaluation, while the momentum equation takes
+    the wall's drag implicitly. The slip is the jump between the wall and the bed next to it,
+    across the wall's half cell. (A condition that fixes the normal velocity and the tangential
+    stress, directionMixed, cannot slide on a curved wall in OpenFOAM's segregated momentum
+    solve: on a face not aligned with the axes each component takes part of the normal's implicit
+    coefficient, a lagged drag eta/delta on the slip's change, which holds a capped bed still;
+    docs/continuum.md, "The Coulomb wall".) p is the pressure of the model (its pressure entry:
+    total, or granular), floored at 0. Faces whose granular volume fraction is below alphaMin
+    (the air) stick, as with no slip.
 
 Usage
     \table
@@ -30,9 +37,7 @@ Usage
         axis         | axis of rotation                              | yes      |
         omega        | angular speed of the wall [rad/s] (Function1) | yes      |
         muW          | wall friction coefficient, >= 0               | yes      |
-        phase        | the granular phase (of transportProperties)   | no       | granular
         alphaMin     | granular fraction below which a face sticks, in (0, 1] | no | 0.5
-        value        | the face velocities (a restart's)             | no       | the wall's
     \endtable
 
     Example:
@@ -43,17 +48,18 @@ Usage
         origin          (0 0 0);
         axis            (0 0 1);
         omega           2.3143;
-        muW             0.35;
+        muW             0.2;
     }
     \endverbatim
 
-    Needs the case's transportProperties to be a two-phase mixture whose first phase (the
-    granular one) has a mu(I) viscosity model (libmuIViscosityModels).
+    Acts through a mu(I) viscosity model (libmuIViscosityModels, which holds this class) of the
+    phase whose velocity this is; with another viscosity model the wall has no slip. Equation
+    relaxation of U does not touch it.
 
 See also
     Foam::rotatingWallVelocityFvPatchVectorField
-    Foam::directionMixedFvPatchField
     Foam::viscosityModels::muIViscosity
+    Foam::nutWallFunctionFvPatchScalarField
 
 SourceFiles
     coulombWallVelocityFvPatchVectorField.C
@@ -63,30 +69,22 @@ SourceFiles
 #ifndef coulombWallVelocityFvPatchVectorField_H
 #define coulombWallVelocityFvPatchVectorField_H
 
-#include "directionMixedFvPatchFields.H"
-#include "Function1.H"
+#include "rotatingWallVelocityFvPatchVectorField.H"
 
 namespace Foam
 {
 
 class coulombWallVelocityFvPatchVectorField
 :
-    public directionMixedFvPatchVectorField
+    public rotatingWallVelocityFvPatchVectorField
 {
     // Private data
 
-        vector origin_;
-        vector axis_;
-        autoPtr<Function1<scalar>> omega_;
         scalar muW_;
-        word phase_;
         scalar alphaMin_;
 
         //- The coefficients read and checked (errors name the entry and the allowed range)
         void readCoeffs(const dictionary& dict);
-
-        //- The wall's velocity at the faces (rotatingWallVelocity's), tangential
-        tmp<vectorField> wallVelocity() const;
 
 public:
 
@@ -138,8 +136,15 @@ public:
 
     // Member functions
 
-        //- Stick (the wall's velocity) or slide (the Coulomb stress) at each face
-        virtual void updateCoeffs();
+        //- Cap the granular phase's kinematic viscosity nu at the faces (density rho, pressure p,
+        //  granular fraction alpha there) so that the wall's stress is at most muW p
+        void limitViscosity
+        (
+            scalarField& nu,
+            const scalarField& p,
+            const scalarField& alpha,
+            const scalar rho
+        ) const;
 
         virtual void write(Ostream&) const;
 };
