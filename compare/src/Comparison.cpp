@@ -175,12 +175,13 @@ double u_down_at_depth(const std::vector<ProfilePoint>& p, double depth) {
 }  // namespace
 
 void find_mesh_series(Comparison& c, const std::vector<ContinuumCells>& cases, const GciOptions& o) {
-  // Alike: the same law and coefficients, regularisation and speed.
+  // Alike: the same law and coefficients, regularisation, wall and speed.
   std::map<std::string, std::vector<std::size_t>> groups;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const ContinuumCells& x = cases[k];
     if (!std::isfinite(x.cells_per_bead)) continue;
-    std::string key = x.law + "|" + x.regularisation + "|" + std::to_string(x.rpm);
+    std::string key = x.law + "|" + x.regularisation + "|" + std::to_string(x.rpm) + "|" + x.wall + "|" +
+                      std::to_string(x.wall_friction);
     const auto own = x.coefficients.find(x.law);
     if (own != x.coefficients.end())
       for (const auto& [name, v] : own->second) key += "|" + name + "=" + std::to_string(v);

@@ -17,6 +17,8 @@ ContinuumCells read_continuum_cells(const std::string& path) {
   c.case_dir = f.read_string_attribute("/", "case");
   c.law = f.read_string_attribute("/", "law");
   c.regularisation = f.read_string_attribute("/", "regularisation");
+  if (f.has_attribute("/", "wall")) c.wall = f.read_string_attribute("/", "wall");
+  if (f.has_attribute("/", "wallFriction")) c.wall_friction = f.read_double_attribute("/", "wallFriction");
   for (const std::string& law : f.group_names("/coefficients"))
     for (const std::string& k : coefficient_names(law))
       c.coefficients[law][k] = f.read_double_attribute("/coefficients/" + law, k);

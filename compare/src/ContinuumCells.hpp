@@ -10,6 +10,8 @@ namespace rheodrum {
 
 struct ContinuumCells {
   std::string name, case_dir, law, regularisation;
+  std::string wall = "noSlip";  // the drum wall: noSlip, or coulomb with wall_friction
+  double wall_friction = NAN;
   std::map<std::string, std::map<std::string, double>> coefficients;  // law → coefficient → value
   double drum_radius = 0, particle_diameter = 0, particle_density = 0, omega = 0, fill = 0, rpm = 0;
   double thickness = 0;      // axial extent of the mesh [m]

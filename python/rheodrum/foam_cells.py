@@ -169,6 +169,9 @@ def main():
         f["times"] = np.array(used, dtype=float)
         f.attrs["law"] = props.get("law", "")
         f.attrs["regularisation"] = props.get("regularisation", "")
+        f.attrs["wall"] = props.get("wall", "noSlip")  # and its friction, with wall coulomb
+        if f.attrs["wall"] == "coulomb":
+            f.attrs["wallFriction"] = float(props["wallFriction"])
         f.create_group("coefficients")
         for law, values in coefficient_blocks(os.path.join(case, "constant/muICoefficients")).items():
             g = f.create_group(f"coefficients/{law}")
