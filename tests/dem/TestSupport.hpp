@@ -11,6 +11,7 @@
 
 #include "CaseConfig.hpp"
 #include "ParticleData.hpp"
+#include "SnapshotReader.hpp"
 
 namespace rheodrum::test {
 
@@ -38,6 +39,18 @@ inline CaseConfig tiny_case(std::vector<std::string> extra = {}) {
   std::vector<std::string> o = tiny_overrides();
   o.insert(o.end(), extra.begin(), extra.end());
   return load_case(quick_case_path(), o);
+}
+
+// A snapshot of a drum (radius R, length Lz, beads of diameter d and density 2500) with no bead
+// yet, for tests that place beads by hand.
+inline SnapshotData drum_snapshot(const std::string& path, double d, double R, double Lz) {
+  SnapshotData s;
+  s.path = path;
+  s.bead_diameter = d;
+  s.bead_density = 2500;
+  s.drum_radius = R;
+  s.length_z = Lz;
+  return s;
 }
 
 struct CommandResult {

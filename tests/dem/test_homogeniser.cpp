@@ -31,12 +31,7 @@ constexpr double d = 3e-3, R = 0.045, Lz = 0.012;
 // lattice symmetric about its centre; velocity from `field`.
 template <class F>
 SnapshotData lattice_snapshot(double half, F field) {
-  SnapshotData s;
-  s.path = "lattice";
-  s.bead_diameter = d;
-  s.bead_density = 2500;
-  s.drum_radius = R;
-  s.length_z = Lz;
+  SnapshotData s = test::drum_snapshot("lattice", d, R, Lz);
   const double w = 2.5 * d, h = w / 5;
   std::int64_t id = 0;
   for (double y = -half + 0.5 * h; y < half; y += h)

@@ -18,12 +18,7 @@ constexpr std::size_t sectors = 12;
 const double pi = std::numbers::pi, area = R * 2 * pi / sectors * Lz;
 
 SnapshotData empty_snapshot() {
-  SnapshotData s;
-  s.path = "synthetic";
-  s.bead_diameter = d;
-  s.bead_density = 2500;
-  s.drum_radius = R;
-  s.length_z = Lz;
+  SnapshotData s = test::drum_snapshot("synthetic", d, R, Lz);
   s.omega = Omega;
   return s;
 }
