@@ -272,6 +272,7 @@ void Foam::viscosityModels::nonlocalFluidity::updateViscosity
             gLoc_.boundaryFieldRef()[patchi], regularised_.boundaryFieldRef()[patchi],
             wellposedness_.boundaryFieldRef()[patchi]
         );
+        limitAtCoulombWall(patchi, nu_.boundaryFieldRef()[patchi], p.boundaryField()[patchi], alpha.boundaryField()[patchi]);
     }
 }
 
