@@ -85,7 +85,8 @@ if(RHEODRUM_OPENFOAM_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/shear-growth/Allrun $<TARGET_FILE:stability>)
   set_tests_properties(continuum.shear-growth PROPERTIES TIMEOUT 600)
   # The Coulomb wall (coulombWallVelocity) in plane shear of a mu(I) layer: a sliding plug below
-  # mu1, no slip and then slip at mu(I) = muW between mu1 and mu2, each within 1 %; a no-slip wall fails it.
+  # mu1, no slip and then slip at mu(I) = muW between mu1 and mu2, each within 1 %; a no-slip wall fails
+  # it; the quick drum below the threshold turns as with no slip, and without friction it does not.
   add_test(NAME continuum.coulomb-wall COMMAND ${PROJECT_SOURCE_DIR}/continuum/verification/coulomb-wall/Allrun)
   set_tests_properties(continuum.coulomb-wall PROPERTIES TIMEOUT 900)
   # A continuum drum's malformed drumProperties and coefficient files, refused before meshing.
