@@ -25,7 +25,7 @@ double integrated_autocorrelation_time(const std::vector<double>& x) {
 }
 
 namespace {
-constexpr std::size_t max_elementary_blocks = 64, min_blocks = 4;
+constexpr std::size_t max_elementary_blocks = 64, min_blocks = batch_means_min_blocks;
 
 // The q-quantile (nearest rank) of v.
 double quantile(std::vector<double> v, double q) {
@@ -35,6 +35,20 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(k)];
 }
 }  // namespace
+
+double batch_means_error(const std::vector<double>& block_values) {
+  const std::size_t n = block_values.size();
+  if (n < min_blocks) return NAN;
+  double m = 0;
+  for (double v : block_values) {
+    if (!std::isfinite(v)) return NAN;
+    m += v;
+  }
+  m /= static_cast<double>(n);
+  double var = 0;
+  for (double v : block_values) var += (v - m) * (v - m);
+  return std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
+}
 
 struct FieldErrorEstimator::State {
   DrumGeometry g;
@@ -176,16 +190,11 @@ FieldErrorSummary FieldErrorEstimator::finish(FieldSet& fields) const {
       for (std::size_t q = 0; q < names.size(); ++q) std::copy_n(f.at(names[q]).data.begin(), nb, values[q].begin() + k * nb);
     }
     // Only bins with a value in every block: a bin empty in some blocks has no batch-means error.
+    std::vector<double> blocks(n);
     for (std::size_t q = 0; q < names.size(); ++q)
       for (std::size_t b = 0; b < nb; ++b) {
-        double m = 0;
-        bool finite = true;
-        for (std::size_t k = 0; k < n && finite; ++k) finite = std::isfinite(values[q][k * nb + b]), m += values[q][k * nb + b];
-        if (!finite) continue;
-        m /= static_cast<double>(n);
-        double var = 0;
-        for (std::size_t k = 0; k < n; ++k) var += (values[q][k * nb + b] - m) * (values[q][k * nb + b] - m);
-        err[q][b] = std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
+        for (std::size_t k = 0; k < n; ++k) blocks[k] = values[q][k * nb + b];
+        err[q][b] = batch_means_error(blocks);
       }
   }
   for (std::size_t q = 0; q < names.size(); ++q) {

@@ -6,6 +6,7 @@
 // homogenised on its own, and a field's error is the standard deviation of its block values over
 // √(number of blocks). Fewer than 4 blocks: no error is given (NaN), and the summary says so.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -28,6 +29,11 @@ inline const std::vector<std::string>& fields_with_errors() {
   static const std::vector<std::string> names{"I", "mu", "phi", "theta", "p"};
   return names;
 }
+
+// The batch-means error of a quantity from its values in successive blocks: their standard
+// deviation over √blocks; NaN with fewer than batch_means_min_blocks blocks or a block without a value.
+constexpr std::size_t batch_means_min_blocks = 4;
+double batch_means_error(const std::vector<double>& block_values);
 
 // Integrated autocorrelation time of a series, in samples: 1/2 + Σ ρ(k) summed up to the first
 // window M ≥ 5 τ (Sokal's rule); 1/2 for uncorrelated data or a constant series.

@@ -63,7 +63,7 @@ void write_wall(Hdf5File& f, const std::string& grp, const WallProfile& w) {
   f.attribute(grp, "error_blocks", w.error_blocks);
   f.attribute(grp, "angle_convention", std::string("psi from the bottom of the drum in the wall's direction of motion"));
   std::vector<double> centre(w.sectors);
-  for (std::size_t k = 0; k < w.sectors; ++k) centre[k] = (static_cast<double>(k) + 0.5) * 360.0 / static_cast<double>(w.sectors);
+  for (std::size_t k = 0; k < w.sectors; ++k) centre[k] = wall_sector_centre_deg(k, w.sectors);
   f.write(grp + "/angle", centre, w.sectors, 1);
   f.attribute(grp + "/angle", "unit", std::string("deg"));
   f.attribute(grp + "/angle", "description", std::string("sector centre psi (sector k: [k, k + 1) 360/sectors)"));

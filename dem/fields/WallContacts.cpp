@@ -1,5 +1,7 @@
 #include "WallContacts.hpp"
 
+#include "FieldErrors.hpp"
+
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -22,7 +24,7 @@ Xyz row(const std::vector<double>& v, std::size_t i) { return {v[3 * i], v[3 * i
 // The pooled measures of a span of snapshots' sums, one value per sector, in wall_measures() order.
 std::vector<std::vector<double>> pooled(const std::vector<std::vector<WallSectorSums>>& snaps, std::size_t begin,
                                         std::size_t end, std::size_t sectors, double area) {
-  std::vector<std::vector<double>> m(wall_measures().size(), std::vector<double>(sectors, NAN));
+  std::vector<std::vector<double>> m(wall_measures().size(), std::vector<double>(sectors));
   const double n = static_cast<double>(end - begin);
   for (std::size_t k = 0; k < sectors; ++k) {
     WallSectorSums t;
@@ -36,13 +38,14 @@ std::vector<std::vector<double>> pooled(const std::vector<std::vector<WallSector
       t.centre_slip += x.centre_slip;
     }
     const double per_contact = t.contacts > 0 ? 1.0 / t.contacts : NAN;
-    m[0][k] = t.contacts / n;
-    m[1][k] = t.sliding * per_contact;
-    m[2][k] = t.normal_force / (n * area);
-    m[3][k] = t.shear_force / (n * area);
-    m[4][k] = t.normal_force > 0 ? t.shear_force / t.normal_force : NAN;
-    m[5][k] = t.contact_slip * per_contact;
-    m[6][k] = t.centre_slip * per_contact;
+    const double values[] = {t.contacts / n,
+                             t.sliding * per_contact,
+                             t.normal_force / (n * area),
+                             t.shear_force / (n * area),
+                             t.normal_force > 0 ? t.shear_force / t.normal_force : NAN,
+                             t.contact_slip * per_contact,
+                             t.centre_slip * per_contact};
+    for (std::size_t q = 0; q < m.size(); ++q) m[q][k] = values[q];
   }
   return m;
 }
@@ -64,10 +67,20 @@ std::size_t wall_sector(double x, double y, std::size_t sectors) {
   return k < sectors ? k : sectors - 1;
 }
 
-const std::vector<std::string>& wall_measures() {
-  static const std::vector<std::string> names{"contacts",   "sliding_fraction", "normal_stress", "shear_stress",
-                                              "friction",   "contact_slip",     "centre_slip"};
-  return names;
+double wall_sector_centre_deg(std::size_t k, std::size_t sectors) {
+  return (static_cast<double>(k) + 0.5) * 360.0 / static_cast<double>(sectors);
+}
+
+const std::vector<WallMeasure>& wall_measures() {
+  static const std::vector<WallMeasure> m{
+      {"contacts", "1", "bead-wall contacts per snapshot"},
+      {"sliding_fraction", "1", "fraction of the contacts at the Coulomb limit (|f_t| = mu_c f_n)"},
+      {"normal_stress", "Pa", "wall normal stress sigma_w = sum f_n / (R dpsi L_z)"},
+      {"shear_stress", "Pa", "wall shear stress tau_w = sum f.t / (R dpsi L_z), > 0 where the wall drags the beads forward"},
+      {"friction", "1", "mobilised wall friction mu_w,eff = tau_w / sigma_w"},
+      {"contact_slip", "m/s", "slip of the contact points, ((v + omega x (r_c - x)) - Omega e_z x r_c) . t, mean over contacts"},
+      {"centre_slip", "m/s", "slip of the contacting beads' centres, v . t - Omega (R - a), mean over contacts"}};
+  return m;
 }
 
 std::vector<WallSectorSums> wall_sector_sums(const SnapshotData& s, const WallOptions& o) {
@@ -120,34 +133,19 @@ WallProfile WallAccumulator::finish(std::int64_t block_length) const {
   const std::size_t len = block_length > 0 ? static_cast<std::size_t>(block_length) : 0;
   const std::size_t blocks = len > 0 ? n / len : 0;
   std::vector<std::vector<std::vector<double>>> per_block;
-  if (blocks >= 4)
-    for (std::size_t b = 0; b < blocks; ++b) per_block.push_back(pooled(snapshots_, b * len, (b + 1) * len, o_.sectors, area));
-  p.error_blocks = static_cast<std::int64_t>(per_block.size());
-  static const std::vector<std::pair<std::string, std::string>> meaning{
-      {"1", "bead-wall contacts per snapshot"},
-      {"1", "fraction of the contacts at the Coulomb limit (|f_t| = mu_c f_n)"},
-      {"Pa", "wall normal stress sigma_w = sum f_n / (R dpsi L_z)"},
-      {"Pa", "wall shear stress tau_w = sum f.t / (R dpsi L_z), > 0 where the wall drags the beads forward"},
-      {"1", "mobilised wall friction mu_w,eff = tau_w / sigma_w"},
-      {"m/s", "slip of the contact points, ((v + omega x (r_c - x)) - Omega e_z x r_c) . t, mean over contacts"},
-      {"m/s", "slip of the contacting beads' centres, v . t - Omega (R - a), mean over contacts"}};
+  for (std::size_t b = 0; b < blocks; ++b) per_block.push_back(pooled(snapshots_, b * len, (b + 1) * len, o_.sectors, area));
+  std::vector<double> block_values(blocks);
   for (std::size_t q = 0; q < wall_measures().size(); ++q) {
-    Field value{all[q], 1, meaning[q].first, meaning[q].second};
-    Field error{std::vector<double>(o_.sectors, NAN), 1, meaning[q].first, "statistical error (batch means) of " + wall_measures()[q]};
-    for (std::size_t k = 0; k < o_.sectors && !per_block.empty(); ++k) {
-      double mean = 0, m2 = 0, used = 0;
-      for (const auto& b : per_block)
-        if (std::isfinite(b[q][k])) {
-          used += 1;
-          const double d = b[q][k] - mean;
-          mean += d / used;
-          m2 += d * (b[q][k] - mean);
-        }
-      if (used >= 4) error.data[k] = std::sqrt(m2 / (used - 1) / used);
+    const WallMeasure& m = wall_measures()[q];
+    Field error{std::vector<double>(o_.sectors), 1, m.unit, "statistical error (batch means) of " + m.name};
+    for (std::size_t k = 0; k < o_.sectors; ++k) {
+      for (std::size_t b = 0; b < blocks; ++b) block_values[b] = per_block[b][q][k];
+      error.data[k] = batch_means_error(block_values);
     }
-    p.measures[wall_measures()[q]] = std::move(value);
-    p.measures[wall_measures()[q] + "_err"] = std::move(error);
+    p.measures[m.name] = Field{all[q], 1, m.unit, m.description};
+    p.measures[m.name + "_err"] = std::move(error);
   }
+  p.error_blocks = blocks >= batch_means_min_blocks ? static_cast<std::int64_t>(blocks) : 0;
   return p;
 }
 

@@ -3,7 +3,7 @@
 // bead–wall contacts of each snapshot, the wall's normal and shear stress, the mobilised wall
 // friction, the fraction of contacts sliding, and the slip of the contact points and of the bead
 // centres against the wall; pooled over a run's snapshots, with batch-means errors on the fields'
-// blocks (FieldErrors.hpp). See docs/homogenisation.md, "The wall".
+// blocks (FieldErrors.hpp). See docs/homogenisation.md ("Layout of dem.h5": `/rpmNN/wall`).
 //
 // Conventions: ψ is the angle of the contact point from the bottom of the drum, counted in the
 // wall's direction of motion (counter-clockwise seen from +z: the point (R sin ψ, −R cos ψ));
@@ -29,8 +29,9 @@ struct WallOptions {
 // The bead–wall friction coefficient of a case file's text; NaN if it names none.
 double wall_friction_of(const std::string& case_text);
 
-// The sector holding the wall point (x, y).
+// The sector holding the wall point (x, y), and a sector's centre ψ [deg].
 std::size_t wall_sector(double x, double y, std::size_t sectors);
+double wall_sector_centre_deg(std::size_t k, std::size_t sectors);
 
 // One snapshot's bead–wall contacts summed per sector.
 struct WallSectorSums {
@@ -49,8 +50,12 @@ struct WallProfile {
   FieldSet measures;
 };
 
-// The measures' names, in the order of docs/homogenisation.md (each also as NAME_err).
-const std::vector<std::string>& wall_measures();
+// A measure of the wall per sector (each written as NAME and NAME_err), in the order of
+// docs/homogenisation.md's table.
+struct WallMeasure {
+  std::string name, unit, description;
+};
+const std::vector<WallMeasure>& wall_measures();
 
 class WallAccumulator {
  public:

@@ -152,7 +152,7 @@ TEST(Wall, HomogeniseWritesTheWallGroup) {
   EXPECT_GT(total, 10.0) << "a settled bed touches the wall";
   const auto angle = f.read_doubles("/rpm30/wall/angle", r, c);
   EXPECT_DOUBLE_EQ(angle[0], 30.0);
-  for (const auto& m : wall_measures()) EXPECT_NO_THROW(f.read_doubles("/rpm30/wall/" + m + "_err", r, c)) << m;
+  for (const auto& m : wall_measures()) EXPECT_NO_THROW(f.read_doubles("/rpm30/wall/" + m.name + "_err", r, c)) << m.name;
   const auto none = test::run_dem("homogenise " + base + "/run -o " + base + "/none.h5 --wall-sectors 0");
   ASSERT_EQ(none.exit_code, 0) << none.output;
   EXPECT_FALSE(Hdf5File::open_read(base + "/none.h5").exists("/rpm30/wall"));

@@ -131,11 +131,11 @@ protected:
 
     // Protected Member Functions
 
-        //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
-        tmp<volScalarField> granularPressure() const;
-
         //- A field the model computes and writes with the solution
         static IOobject writtenField(const word& name, const volVectorField& U);
+
+        //- The pressure of I (pressure total or granular), not yet floored; pMin until p exists
+        tmp<volScalarField> granularPressure() const;
 
         //- The phase fraction, 1 until it exists
         tmp<volScalarField> phaseFraction() const;
@@ -197,7 +197,6 @@ public:
 
     //- Runtime type information
     TypeName("muIViscosity");
-
 
     // Constructors
 

@@ -73,11 +73,11 @@ def main():
     print(f"cellSize        {f['particleDiameter'] / f['cellsPerBead']:.10g};")
     print(f"endTime         {f['revolutions'] * period:.10g};")
     print(f"writeInterval   {period / f['writesPerRevolution']:.10g};")
-    # The drum wall's velocity condition (0.orig/U): no slip, or Coulomb friction (coulombWallVelocity).
-    wall = ["type rotatingWallVelocity;"]
+    # The drum wall's velocity condition (0.orig/U adds the motion): no slip, or Coulomb friction.
+    wall = "type rotatingWallVelocity;"
     if v.get("wall", "noSlip") == "coulomb":
-        wall = ["type coulombWallVelocity;", f"muW {float(v['wallFriction']):.10g};"]
-    print("drumWallVelocity { " + " ".join(wall) + f" origin (0 0 0); axis (0 0 1); omega {2 * math.pi * f['rpm'] / 60:.10g}; }}")
+        wall = f"type coulombWallVelocity; muW {float(v['wallFriction']):.10g};"
+    print(f"drumWallVelocity {{ {wall} }}")
 
 
 if __name__ == "__main__":
