@@ -1,6 +1,5 @@
 #include "RunShared.hpp"
 
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 
@@ -19,13 +18,6 @@ void fill_beads(const CaseConfig& c, ParticleData& pd) {
   } catch (const std::invalid_argument& e) {
     throw RunError(std::string("drum.fill / beads.count: ") + e.what());
   }
-}
-
-std::string now_text() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
-  return buf;
 }
 
 bool open_run_directory(const RunOptions& o, const std::string& state_file) {

@@ -8,14 +8,13 @@
 #include "CaseConfig.hpp"
 #include "PhaseDriver.hpp"
 #include "Run.hpp"
+#include "TimeText.hpp"
 
 namespace rheodrum {
 
 // The case's beads on the lattice, with its random velocities; the error names the keys.
 void fill_beads(const CaseConfig& c, ParticleData& pd);
 
-// "2026-12-18 03:10:15 UTC"
-std::string now_text();
 
 // The run's directory made ready (created, checked writable; a finished or started run refused
 // without --resume) and the run it starts from checked (a finished run). `state_file`: the file,

@@ -1,12 +1,13 @@
 #include "DirectoryLock.hpp"
 
+#include "TimeText.hpp"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
@@ -31,13 +32,6 @@ std::string holder_text(std::string lines) {
   return joined;
 }
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
-  return buf;
-}
-
 }  // namespace
 
 std::string lock_file(const std::string& dir) { return dir + "/.lock"; }
@@ -60,7 +54,7 @@ DirectoryLock::DirectoryLock(const std::string& dir, const std::string& command)
                         "; lock " + path + "); wait for it to end, or choose another --out");
   }
   stale_ = holder_text(read_all(fd_));
-  const std::string me = "pid " + std::to_string(::getpid()) + "\n`" + command + "`\nsince " + utc_now() + "\n";
+  const std::string me = "pid " + std::to_string(::getpid()) + "\n`" + command + "`\nsince " + now_text() + "\n";
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size()))
     throw std::runtime_error(path + ": cannot write the lock's holder: " + std::strerror(errno));
 }
