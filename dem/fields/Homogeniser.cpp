@@ -53,10 +53,7 @@ void BinAccumulator::add(const SnapshotData& s) {
                                 ") than the first snapshot (" + describe(g_) + "); homogenise each drum separately");
   const double m = g_.bead_density * std::numbers::pi / 6.0 * std::pow(g_.bead_diameter, 3);
   const std::size_t n = s.particles();
-  std::int64_t max_id = -1;
-  for (const auto id : s.id) max_id = std::max(max_id, id);
-  std::vector<std::int64_t> row_of(static_cast<std::size_t>(max_id + 1), -1);
-  for (std::size_t i = 0; i < n; ++i) row_of[static_cast<std::size_t>(s.id[i])] = static_cast<std::int64_t>(i);
+  const std::vector<std::int64_t> rows = rows_by_id(s);
 
   for (std::size_t i = 0; i < n; ++i) {
     const double* x = &s.position[3 * i];
@@ -89,11 +86,7 @@ void BinAccumulator::add(const SnapshotData& s) {
   // to the contact point on the wall); the branch already is the nearest periodic image.
   const std::size_t nc = s.contacts();
   for (std::size_t k = 0; k < nc; ++k) {
-    const std::int64_t id = s.pair[2 * k];
-    if (id < 0 || id > max_id || row_of[static_cast<std::size_t>(id)] < 0)
-      throw std::invalid_argument(s.path + ": contact " + std::to_string(k) + " names bead " + std::to_string(id) +
-                                  ", which is not in the snapshot");
-    const double* x = &s.position[3 * static_cast<std::size_t>(row_of[static_cast<std::size_t>(id)])];
+    const double* x = &s.position[3 * contact_bead_row(s, rows, k)];
     const double* f = &s.force[3 * k];
     const double* br = &s.branch[3 * k];
     kernel_.segment(x[0], x[1], x[0] - br[0], x[1] - br[1], [&](std::size_t b, double w) {

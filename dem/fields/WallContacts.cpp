@@ -88,19 +88,11 @@ std::vector<WallSectorSums> wall_sector_sums(const SnapshotData& s, const WallOp
   if (s.angular_velocity.size() != s.position.size())
     throw std::invalid_argument(s.path + ": the wall's slip needs the beads' angular velocities");
   std::vector<WallSectorSums> out(o.sectors);
-  std::vector<std::size_t> row_of_id;  // contacts name beads by id
-  for (std::size_t i = 0; i < s.particles(); ++i) {
-    const auto id = static_cast<std::size_t>(s.id[i]);
-    if (id >= row_of_id.size()) row_of_id.resize(id + 1, SIZE_MAX);
-    row_of_id[id] = i;
-  }
+  const std::vector<std::int64_t> rows = rows_by_id(s);
   const double a = 0.5 * s.bead_diameter, R = s.drum_radius;
   for (std::size_t c = 0; c < s.contacts(); ++c) {
     if (s.pair[2 * c + 1] != -1) continue;
-    const auto id = static_cast<std::size_t>(s.pair[2 * c]);
-    if (id >= row_of_id.size() || row_of_id[id] == SIZE_MAX)
-      throw std::invalid_argument(s.path + ": a wall contact names bead " + std::to_string(id) + ", which is not in the snapshot");
-    const std::size_t i = row_of_id[id];
+    const std::size_t i = contact_bead_row(s, rows, c);
     const Xyz x = row(s.position, i), v = row(s.velocity, i), w = row(s.angular_velocity, i);
     const Xyz f = row(s.force, c), b = row(s.branch, c);
     const Xyz rc{x.x - b.x, x.y - b.y, x.z - b.z};  // the contact point on the cylinder

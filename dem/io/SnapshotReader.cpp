@@ -48,6 +48,22 @@ SnapshotData read_snapshot(const std::string& path, bool with_contacts, bool wit
   return s;
 }
 
+std::vector<std::int64_t> rows_by_id(const SnapshotData& s) {
+  std::int64_t max_id = -1;
+  for (const auto id : s.id) max_id = std::max(max_id, id);
+  std::vector<std::int64_t> rows(static_cast<std::size_t>(max_id + 1), -1);
+  for (std::size_t i = 0; i < s.particles(); ++i) rows[static_cast<std::size_t>(s.id[i])] = static_cast<std::int64_t>(i);
+  return rows;
+}
+
+std::size_t contact_bead_row(const SnapshotData& s, const std::vector<std::int64_t>& rows, std::size_t k) {
+  const std::int64_t id = s.pair[2 * k];
+  if (id < 0 || id >= static_cast<std::int64_t>(rows.size()) || rows[static_cast<std::size_t>(id)] < 0)
+    throw std::invalid_argument(s.path + ": contact " + std::to_string(k) + " names bead " + std::to_string(id) +
+                                ", which is not in the snapshot");
+  return static_cast<std::size_t>(rows[static_cast<std::size_t>(id)]);
+}
+
 std::vector<std::string> run_snapshots(const std::string& run_dir) {
   const std::filesystem::path dir = std::filesystem::path(run_dir) / "snapshots";
   std::vector<std::string> out;

@@ -26,6 +26,11 @@ struct SnapshotData {
 // `with_angular_velocity`: also the beads' spins (to start a run from the state).
 SnapshotData read_snapshot(const std::string& path, bool with_contacts = true, bool with_angular_velocity = false);
 
+// Contacts name beads by id: the row of each id in the snapshot (−1 where absent), and the row of
+// contact k's bead i (an error naming the snapshot, the contact and the bead if it is absent).
+std::vector<std::int64_t> rows_by_id(const SnapshotData& s);
+std::size_t contact_bead_row(const SnapshotData& s, const std::vector<std::int64_t>& rows, std::size_t k);
+
 // The snapshots of a run directory, in order (snapshots/snapshot_*.h5); an error if none.
 std::vector<std::string> run_snapshots(const std::string& run_dir);
 

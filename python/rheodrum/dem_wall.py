@@ -1,6 +1,7 @@
 """The DEM's drum wall (dem.h5's RUN/wall, docs/homogenisation.md "Layout"): per run, the bead-wall
 contacts per sector, and the whole wall's summary that the DEM figures' page and the report show."""
 import math
+import os
 
 import h5py
 import numpy as np
@@ -28,8 +29,9 @@ def read_walls(path):
     with h5py.File(path, "r") as f:
         radius = float(f["grid"].attrs["drum_radius"])
         for name, g in f.items():
-            if name != "grid" and read_wall(g) is not None:
-                out.append((float(g.attrs["rpm"]), float(g.attrs["omega"]), radius, read_wall(g)))
+            wall = None if name == "grid" else read_wall(g)
+            if wall is not None:
+                out.append((float(g.attrs["rpm"]), float(g.attrs["omega"]), radius, wall))
     return sorted(out, key=lambda r: r[0])
 
 
@@ -55,3 +57,8 @@ def summary_row(rpm, omega, radius, w):
     lo, hi = s["friction_range"]
     return [f"{rpm:g} rpm", f"{s['contacts']:.0f}", slip(s["contact_slip"]), slip(s["centre_slip"]),
             f"{s['sliding_fraction']:.3f}", f"{lo:.3f} to {hi:.3f}"]
+
+
+def summary_rows(path):
+    """HEADER's rows of every run of dem.h5 with a wall group; none if the file is not there."""
+    return [summary_row(*w) for w in read_walls(path)] if os.path.exists(path) else []

@@ -77,8 +77,7 @@ def growth_rows(out):
 def main():
     a = page_arguments(__doc__)
     out = a.out
-    dem_h5 = os.path.join(out, "dem.h5")
-    wall_rows = [dem_wall.summary_row(*w) for w in dem_wall.read_walls(dem_h5)] if os.path.exists(dem_h5) else []
+    wall_rows = dem_wall.summary_rows(os.path.join(out, "dem.h5"))
     log = read(os.path.join(out, "dem/log.txt")) or "\n".join(read(p) for p in sorted(glob.glob(os.path.join(out, "dem/rpm*/log.txt"))))
     beads = re.search(r"(\d+) beads", log)
     rates = re.findall(r"([0-9.e+]+) particle-steps/s$", log, flags=re.M)

@@ -147,8 +147,7 @@ def trend_figures(out, speeds, metrics, fits):
 def main():
     a = page_arguments(__doc__)
     out = a.out
-    dem_h5 = os.path.join(out, "dem.h5")
-    wall_rows = [dem_wall.summary_row(*w) for w in dem_wall.read_walls(dem_h5)] if os.path.exists(dem_h5) else []
+    wall_rows = dem_wall.summary_rows(os.path.join(out, "dem.h5"))
     import h5py
     with h5py.File(os.path.join(out, "dem.h5"), "r") as h5:
         groups = sorted((k for k in h5 if k.startswith("rpm")), key=speed_of)
